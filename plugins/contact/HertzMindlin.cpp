@@ -1,0 +1,64 @@
+#include "contact/HertzMindlin.h"
+
+#include "granular/ContactParts.h"
+
+namespace grit
+{
+
+HertzMindlinSettings HertzMindlinSettings::Parse(const PluginSettings& s)
+{
+    HertzMindlinSettings out;
+    out.tension = s.GetChoice("normal_tension", {"allow", "clip"}, "allow") == "clip" ? TensionPolicy::Clip
+                                                                                      : TensionPolicy::Allow;
+    s.Finish("hertz_mindlin");
+    return out;
+}
+
+std::vector<std::string> HertzMindlinModel::MaterialKeys() const
+{
+    return {"restitution", "static_friction", "rolling_friction"};
+}
+
+void HertzMindlinModel::Compute(const ContactBatch& b) const
+{
+    const bool clip = mSettings.tension == TensionPolicy::Clip;
+    for (std::size_t k = 0; k < b.count; ++k)
+    {
+        Real* hist = b.history + 3 * k;
+        const Real delta = b.overlap[k];
+        if (delta <= 0)
+        {
+            // Out of touch: the tangential spring is released.
+            hist[0] = hist[1] = hist[2] = 0;
+            b.force[k].setZero();
+            b.rollingLoad[k] = 0;
+            b.touching[k] = 0;
+            continue;
+        }
+        const PairCoeffs& c = b.pairs[b.pair[k]];
+        const Vec3& n = b.normal[k];
+        const Vec3& v = b.relativeVelocity[k];
+        const Real R = b.Rstar[k], m = b.mstar[k];
+        const Real a = parts::HertzContactRadius(R, delta);
+        // Normal: Hertz (Eq. 1) plus viscoelastic damping (Eqs. 4-7).
+        const Real vn = n.dot(v);
+        const Real cn = parts::DampingCoefficient(c.beta, parts::NormalStiffness(c.Estar, a), m);
+        Real Fn = parts::HertzForce(c.Estar, R, delta) - cn * vn;
+        if (clip && Fn < 0)
+            Fn = 0;
+        // Tangential: Mindlin spring with history (Eqs. 8-9), damping (Eq. 10), Coulomb limit.
+        const Vec3 vt = v - vn * n;
+        const Real St = parts::TangentialStiffness(c.Gstar, a);
+        const Real ct = parts::DampingCoefficient(c.beta, St, m);
+        Vec3 xi(hist[0], hist[1], hist[2]);
+        const Vec3 Ft = parts::MindlinTangential(xi, n, vt, b.dt, St, ct, c.mus, Fn);
+        hist[0] = xi.x();
+        hist[1] = xi.y();
+        hist[2] = xi.z();
+        b.force[k] = Fn * n + Ft;
+        b.rollingLoad[k] = parts::RollingLoad(c.mur, Fn);
+        b.touching[k] = 1;
+    }
+}
+
+} // namespace grit

@@ -1,0 +1,124 @@
+// The grit command. Today: `grit settle`, a granular demo that settles a bed of two-sphere clumps.
+#include "BuiltinPlugins.h"
+#include "core/Error.h"
+#include "core/Parallel.h"
+#include "granular/BedFill.h"
+#include "granular/Gemm.h"
+#include "granular/World.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+using namespace grit;
+
+namespace
+{
+
+void Usage()
+{
+    std::puts("usage: grit settle [--material NAME] [--count N] [--spheres K] [--threads T] [--time S]\n"
+              "  Settles N clumps of K spheres (r = 9.5 mm, 37.47 % overlap, GEMM material NAME,\n"
+              "  default 1311) in a 0.3 x 0.2 m box under gravity for S seconds of simulated time\n"
+              "  (default 1.0) and prints what it did. SI units throughout.");
+}
+
+int Settle(int argc, char** argv)
+{
+    std::string material = "1311";
+    std::size_t count = 2000;
+    int spheres = 2, threads = GetThreadCount();
+    Real duration = 1.0;
+    for (int a = 2; a < argc; ++a)
+    {
+        const std::string k = argv[a];
+        auto value = [&]() -> std::string {
+            Require(a + 1 < argc, "grit settle: option ", k, " needs a value");
+            return argv[++a];
+        };
+        if (k == "--material")
+            material = value();
+        else if (k == "--count")
+            count = std::stoul(value());
+        else if (k == "--spheres")
+            spheres = std::stoi(value());
+        else if (k == "--threads")
+            threads = std::stoi(value());
+        else if (k == "--time")
+            duration = std::stod(value());
+        else if (k == "--help" || k == "-h")
+        {
+            Usage();
+            return 0;
+        }
+        else
+            Fail("grit settle: unknown option '", k, "' (see grit settle --help)");
+    }
+    SetThreadCount(threads);
+    WorldSettings ws;
+    GranularWorld world(ws);
+    const GemmIds ids = AddGemm(world.Materials(), material);
+    const TemplateId tpl = world.AddTemplate(MakeSphereChainTemplate("gemm", spheres, 0.0095, 0.3747));
+    const Vec3 lo(0, 0, 0), hi(0.3, 0.2, 2.0);
+    for (auto& w : MakeBoxWalls(lo, hi, ids.geometry, false))
+        world.AddWall(std::move(w));
+    LatticeFill fill;
+    fill.lo = lo;
+    fill.hi = hi;
+    fill.count = count;
+    fill.templateId = tpl;
+    fill.material = ids.particle;
+    fill.scale = {0.1, 0.8, 1.2};
+    const std::size_t placed = FillLattice(world, fill);
+    const auto registry = MakeBuiltinRegistry();
+    world.SetContactModel(registry.Create(FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin", {}));
+    world.SetTimeStepFraction(0.2);
+    const std::size_t steps = std::size_t(duration / world.TimeStep());
+    std::printf("grit settle: %zu clumps of %d spheres, GEMM %s, dt = %.3e s (20 %% of Rayleigh %.3e s), "
+                "%zu steps, %d threads\n",
+                placed, spheres, material.c_str(), world.TimeStep(), world.RayleighTimeStep(), steps, threads);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t report = std::max<std::size_t>(1, steps / 10);
+    for (std::size_t s = 0; s < steps; s += report)
+    {
+        world.Step(std::min(report, steps - s));
+        std::printf("  t = %6.3f s  kinetic energy = %.4e J  contacts = %zu\n", world.Time(),
+                    world.KineticEnergy(), world.TouchingPairCount() + world.TouchingWallCount());
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto& P = world.Particles();
+    Real top = 0, solid = 0;
+    for (std::size_t c = 0; c < P.ClumpCount(); ++c)
+        solid += P.mass[c] / 3300.0;
+    for (std::size_t s = 0; s < P.SphereCount(); ++s)
+        top = std::max(top, P.spherePosition[s].z() + P.sphereRadius[s]);
+    std::printf("settled: bed top %.4f m, bulk density %.0f kg/m^3 (solid volume / box volume below the top),\n"
+                "         %zu neighbour rebuilds, %.2f s wall time, %.3e particle-steps/s, state hash %016llx\n",
+                top, 3300.0 * solid / (0.3 * 0.2 * top), world.RebuildCount(), wall, double(placed) * steps / wall,
+                static_cast<unsigned long long>(world.StateHash()));
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
+        {
+            Usage();
+            return argc < 2 ? 2 : 0;
+        }
+        if (!std::strcmp(argv[1], "settle"))
+            return Settle(argc, argv);
+        std::fprintf(stderr, "grit: unknown command '%s' (see grit --help)\n", argv[1]);
+        return 2;
+    }
+    catch (const std::exception& e)
+    {
+        std::fprintf(stderr, "grit: error: %s\n", e.what());
+        return 1;
+    }
+}

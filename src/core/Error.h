@@ -1,0 +1,34 @@
+// grit errors: one exception type carrying a message that says what was wrong and what was expected.
+#pragma once
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace grit
+{
+
+/// Every error grit reports to a user is a GritError; its message names the offending input
+/// (file, key, value) and the expected form.
+class GritError : public std::runtime_error
+{
+public:
+    explicit GritError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// Builds a message from stream-able parts and throws a GritError.
+template <typename... Parts> [[noreturn]] void Fail(const Parts&... parts)
+{
+    std::ostringstream s;
+    (s << ... << parts);
+    throw GritError(s.str());
+}
+
+/// Throws a GritError built from `parts` unless `condition` holds.
+template <typename... Parts> void Require(bool condition, const Parts&... parts)
+{
+    if (!condition)
+        Fail(parts...);
+}
+
+} // namespace grit

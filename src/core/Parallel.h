@@ -1,0 +1,23 @@
+// grit threading helpers: thread-count control and a fixed-order parallel sum.
+#pragma once
+
+#include "core/Types.h"
+
+#include <cstddef>
+#include <functional>
+
+namespace grit
+{
+
+/// Sets the number of OpenMP threads grit uses (n >= 1).
+void SetThreadCount(int n);
+/// Number of OpenMP threads grit uses.
+int GetThreadCount();
+
+/// Sums f(k) for k in [0, n) with a result that does not depend on the thread count: partial sums
+/// over fixed blocks of kSumBlock elements, then the block sums added in block order.
+Real DeterministicSum(std::size_t n, const std::function<Real(std::size_t)>& f);
+
+constexpr std::size_t kSumBlock = 4096;
+
+} // namespace grit

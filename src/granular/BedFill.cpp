@@ -1,0 +1,52 @@
+#include "granular/BedFill.h"
+
+#include "core/Error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace grit
+{
+
+Real ScaleDistribution::Sample(Random& rng) const
+{
+    if (sigma <= 0)
+        return std::clamp(1.0, minScale, maxScale);
+    // Rejection keeps the normal shape inside the range (a truncated normal, not a clamped one).
+    for (int tries = 0; tries < 1000; ++tries)
+    {
+        const Real s = 1.0 + sigma * rng.Normal();
+        if (s >= minScale && s <= maxScale)
+            return s;
+    }
+    return 1.0;
+}
+
+std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
+{
+    Require(f.scale.minScale > 0 && f.scale.maxScale >= f.scale.minScale,
+            "lattice fill: scale range must satisfy 0 < min <= max");
+    const ClumpTemplate& t = world.Template(f.templateId);
+    const Real spacing = 2.0 * t.BoundingRadius() * f.scale.maxScale * (1.0 + 2.0 * f.jitter);
+    const Vec3 ext = f.hi - f.lo;
+    const int nx = int(std::floor(ext.x() / spacing)), ny = int(std::floor(ext.y() / spacing)),
+              nz = int(std::floor(ext.z() / spacing));
+    Require(nx > 0 && ny > 0 && nz > 0, "lattice fill: box is smaller than one particle");
+    Random rng(f.seed);
+    std::size_t placed = 0;
+    for (int k = 0; k < nz && placed < f.count; ++k)
+        for (int j = 0; j < ny && placed < f.count; ++j)
+            for (int i = 0; i < nx && placed < f.count; ++i)
+            {
+                Vec3 x = f.lo + spacing * Vec3(i + 0.5, j + 0.5, k + 0.5);
+                x += spacing * f.jitter * Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+                Quat q(rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal());
+                q.normalize();
+                const Vec3 v = f.velocity * Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+                world.AddClump(f.templateId, x, q, f.scale.Sample(rng), f.material, v);
+                ++placed;
+            }
+    return placed;
+}
+
+} // namespace grit

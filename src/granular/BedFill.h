@@ -1,0 +1,35 @@
+// Fills a box with clumps on a jittered lattice (the first stage of building a bed).
+#pragma once
+
+#include "core/Random.h"
+#include "granular/World.h"
+
+namespace grit
+{
+
+/// Size scaling: normal with mean 1 and standard deviation `sigma`, truncated to [minScale, maxScale].
+struct ScaleDistribution
+{
+    Real sigma = 0;
+    Real minScale = 1;
+    Real maxScale = 1;
+    Real Sample(Random& rng) const;
+};
+
+struct LatticeFill
+{
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero(); ///< box to fill, m
+    std::size_t count = 0;                     ///< clumps to place (fewer if the box is full)
+    TemplateId templateId = 0;
+    MaterialId material = 0;
+    ScaleDistribution scale;
+    Real jitter = 0.05;      ///< random offset as a fraction of the lattice spacing
+    Real velocity = 0;       ///< random initial speed magnitude, m/s
+    std::uint64_t seed = 1;  ///< random seed
+};
+
+/// Places up to `fill.count` clumps with random orientations and scales on a cubic lattice of
+/// spacing 2 x bounding radius x maxScale inside [lo, hi]. Returns the number placed.
+std::size_t FillLattice(GranularWorld& world, const LatticeFill& fill);
+
+} // namespace grit

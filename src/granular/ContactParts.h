@@ -1,0 +1,116 @@
+// Parts of contact laws (normal, damping, tangential, rolling, cohesion), composed by the models in
+// plugins/contact. Each part is a small inline function of the paper's equations.
+#pragma once
+
+#include "core/Types.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace grit::parts
+{
+
+constexpr Real kSqrt5over6 = 0.91287092917527685576; // sqrt(5/6), Eqs. 4 and 10
+
+/// Hertz normal force, Eq. 1: F = 4/3 E* sqrt(R*) delta^(3/2) (N); delta > 0 (m).
+inline Real HertzForce(Real Estar, Real Rstar, Real delta) { return 4.0 / 3.0 * Estar * std::sqrt(Rstar * delta) * delta; }
+
+/// Hertz contact radius a = sqrt(R* delta), m.
+inline Real HertzContactRadius(Real Rstar, Real delta) { return std::sqrt(Rstar * delta); }
+
+/// Normal stiffness Eq. 7 written with the contact radius: S_n = 2 E* a (N/m).
+inline Real NormalStiffness(Real Estar, Real a) { return 2.0 * Estar * a; }
+
+/// Tangential stiffness Eq. 9 written with the contact radius: S_t = 8 G* a (N/m).
+inline Real TangentialStiffness(Real Gstar, Real a) { return 8.0 * Gstar * a; }
+
+/// Viscoelastic damping coefficient of Eqs. 4 and 10: c = 2 sqrt(5/6) beta sqrt(S m*) (N s/m);
+/// the damping force is -c v_rel.
+inline Real DampingCoefficient(Real beta, Real stiffness, Real mstar)
+{
+    return 2.0 * kSqrt5over6 * beta * std::sqrt(stiffness * mstar);
+}
+
+/// Mindlin tangential spring with history (Eqs. 8-10) and the Coulomb limit.
+/// `xi` is the tangential displacement history (m), updated in place: it is first turned into the
+/// current tangent plane (keeping its length), then advanced by v_t dt. When |F_t| exceeds mu F_load
+/// the force is scaled to the limit and the history reset so that spring + damping equals it.
+/// Returns the tangential force on i (N).
+inline Vec3 MindlinTangential(Vec3& xi, const Vec3& n, const Vec3& vt, Real dt, Real St, Real ct, Real mu,
+                              Real load)
+{
+    const Real before = xi.squaredNorm();
+    if (before > 0)
+    {
+        xi -= n * n.dot(xi);
+        const Real after = xi.squaredNorm();
+        if (after > 0)
+            xi *= std::sqrt(before / after);
+    }
+    xi += vt * dt;
+    const Vec3 damp = -ct * vt;
+    Vec3 Ft = -St * xi + damp;
+    const Real limit = mu * std::max(load, 0.0);
+    const Real f2 = Ft.squaredNorm();
+    if (f2 > limit * limit)
+    {
+        Ft *= limit / std::sqrt(f2);
+        xi = -(Ft - damp) / St;
+    }
+    return Ft;
+}
+
+/// Rolling friction of Eq. 11 (EDEM "standard"): the torque magnitude is mu_r F_load d, with d the
+/// arm of the contact point; this returns mu_r F_load (N), the engine multiplies by d and applies it
+/// against the particle's own angular velocity without reversing it.
+inline Real RollingLoad(Real mur, Real load) { return mur * std::max(load, 0.0); }
+
+/// JKR (Eqs. 12-13) quantities of one pair, in the paper's gamma convention.
+struct Jkr
+{
+    Real c = 0;      ///< sqrt(pi gamma / E*), m^(1/2)
+    Real aCrit = 0;  ///< contact radius where d(delta)/da = 0 (end of the branch), m
+    Real deltaCrit = 0; ///< separation where the contact breaks (<= 0), m
+
+    Jkr(Real gamma, Real Estar, Real Rstar)
+    {
+        c = std::sqrt(kPi * gamma / Estar);
+        // d(delta)/da = 2a/R* - c a^(-1/2) = 0  =>  a^(3/2) = c R* / 2.
+        aCrit = std::pow(0.5 * c * Rstar, 2.0 / 3.0);
+        deltaCrit = aCrit * aCrit / Rstar - 2.0 * c * std::sqrt(aCrit);
+    }
+
+    /// Contact radius a(delta) on the stable branch a >= aCrit, for delta >= deltaCrit (m).
+    Real ContactRadius(Real delta, Real Rstar) const
+    {
+        // Solve f(s) = s^4/R* - 2 c s - delta = 0 for s = sqrt(a). f is convex, so Newton from a point
+        // right of the root converges monotonically. s0 satisfies s0^4 >= 2 R* delta and
+        // s0^3 >= 4 c R*, which gives f(s0) >= 0.
+        Real s = std::max(std::pow(2.0 * Rstar * std::max(delta, 0.0), 0.25), std::cbrt(4.0 * c * Rstar));
+        for (int it = 0; it < 60; ++it)
+        {
+            const Real s3 = s * s * s;
+            const Real f = s3 * s / Rstar - 2.0 * c * s - delta;
+            const Real fp = 4.0 * s3 / Rstar - 2.0 * c;
+            if (fp <= 0)
+                break;
+            const Real step = f / fp;
+            s -= step;
+            if (std::abs(step) <= 1e-15 * s)
+                break;
+        }
+        const Real sMin = std::sqrt(aCrit);
+        return s < sMin ? aCrit : s * s;
+    }
+
+    /// JKR normal force, Eq. 12 (N, positive repulsive): -4 sqrt(pi gamma E*) a^(3/2) + 4 E* a^3 / (3 R*).
+    static Real Force(Real a, Real gamma, Real Estar, Real Rstar)
+    {
+        return -4.0 * std::sqrt(kPi * gamma * Estar) * a * std::sqrt(a) + 4.0 * Estar * a * a * a / (3.0 * Rstar);
+    }
+
+    /// Repulsive part of Eq. 12, 4 E* a^3 / (3 R*) (N); the friction limit uses it.
+    static Real RepulsivePart(Real a, Real Estar, Real Rstar) { return 4.0 * Estar * a * a * a / (3.0 * Rstar); }
+};
+
+} // namespace grit::parts

@@ -1,0 +1,49 @@
+// Simulation domain: which axes are periodic and over what interval.
+#pragma once
+
+#include "core/Types.h"
+
+#include <cmath>
+
+namespace grit
+{
+
+/// Periodic boundaries along any of x, y, z. On a periodic axis k positions are wrapped into
+/// [lo[k], hi[k]) and distances use the minimum image; other axes are open.
+struct Domain
+{
+    bool periodic[3] = {false, false, false};
+    Vec3 lo = Vec3::Zero(); ///< m
+    Vec3 hi = Vec3::Zero(); ///< m
+
+    bool AnyPeriodic() const { return periodic[0] || periodic[1] || periodic[2]; }
+    Real Length(int k) const { return hi[k] - lo[k]; }
+
+    /// Minimum-image form of a separation vector d (m).
+    Vec3 MinImage(Vec3 d) const
+    {
+        for (int k = 0; k < 3; ++k)
+            if (periodic[k])
+            {
+                const Real L = Length(k);
+                d[k] -= L * std::nearbyint(d[k] / L);
+            }
+        return d;
+    }
+
+    /// Position x wrapped into the periodic interval (m).
+    Vec3 Wrap(Vec3 x) const
+    {
+        for (int k = 0; k < 3; ++k)
+            if (periodic[k])
+            {
+                const Real L = Length(k);
+                x[k] -= L * std::floor((x[k] - lo[k]) / L);
+                if (x[k] >= hi[k]) // round-off at the upper end
+                    x[k] = lo[k];
+            }
+        return x;
+    }
+};
+
+} // namespace grit

@@ -1,0 +1,76 @@
+#include "granular/ParticleStore.h"
+
+#include "core/Error.h"
+
+#include <cmath>
+
+namespace grit
+{
+
+std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, const Vec3& x, const Quat& q,
+                                      Real s, MaterialId mat, Real rho, const Vec3& v, const Vec3& w)
+{
+    Require(std::isfinite(s) && s > 0, "clump: scale must be a positive number, got ", s);
+    Require(std::isfinite(rho) && rho > 0, "clump: density must be a positive number (kg/m^3), got ", rho);
+    Require(x.allFinite() && v.allFinite() && w.allFinite(), "clump: position and velocities must be finite");
+    const std::uint32_t c = static_cast<std::uint32_t>(ClumpCount());
+    const Real m = rho * tpl.Mass().volume * s * s * s;
+    const Vec3 I = rho * tpl.Mass().principalMoments * std::pow(s, 5);
+    const Quat qn = q.normalized();
+    position.push_back(x);
+    orientation.push_back(qn);
+    velocity.push_back(v);
+    const Mat3 R = qn.toRotationMatrix();
+    angularMomentum.push_back(R * I.cwiseProduct(R.transpose() * w));
+    angularVelocity.push_back(w);
+    force.push_back(Vec3::Zero());
+    torque.push_back(Vec3::Zero());
+    rollingMoment.push_back(0);
+    externalForce.push_back(Vec3::Zero());
+    invMass.push_back(1.0 / m);
+    invInertia.push_back(I.cwiseInverse());
+    mass.push_back(m);
+    inertia.push_back(I);
+    scale.push_back(s);
+    templateId.push_back(tid);
+    material.push_back(mat);
+    firstSphere.push_back(static_cast<std::uint32_t>(SphereCount()));
+    sphereCount.push_back(static_cast<std::uint32_t>(tpl.BodySpheres().size()));
+    id.push_back(c);
+    std::uint32_t slot = 0;
+    for (const auto& bs : tpl.BodySpheres())
+    {
+        sphereOffset.push_back(bs.center * s);
+        sphereRadius.push_back(bs.radius * s);
+        spherePosition.push_back(x + R * (bs.center * s));
+        sphereOwner.push_back(c);
+        sphereSlot.push_back(slot++);
+    }
+    return c;
+}
+
+Vec3 ParticleStore::AngularVelocityFromMomentum(std::size_t c) const
+{
+    const Mat3 R = orientation[c].toRotationMatrix();
+    return R * invInertia[c].cwiseProduct(R.transpose() * angularMomentum[c]);
+}
+
+void ParticleStore::UpdateSpherePositions()
+{
+    const std::size_t n = ClumpCount();
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < n; ++c)
+    {
+        const std::uint32_t first = firstSphere[c], count = sphereCount[c];
+        if (count == 1 && sphereOffset[first].isZero(0))
+        {
+            spherePosition[first] = position[c];
+            continue;
+        }
+        const Mat3 R = orientation[c].toRotationMatrix();
+        for (std::uint32_t k = first; k < first + count; ++k)
+            spherePosition[k] = position[c] + R * sphereOffset[k];
+    }
+}
+
+} // namespace grit

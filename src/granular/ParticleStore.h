@@ -1,0 +1,61 @@
+// SoA store of clumps (rigid multi-sphere particles) and the spheres they own.
+#pragma once
+
+#include "core/Types.h"
+#include "granular/ClumpTemplate.h"
+
+#include <vector>
+
+namespace grit
+{
+
+/// Hot per-clump arrays (state and accumulators) apart from cold bookkeeping, and per-sphere arrays.
+/// Clump c owns spheres [firstSphere[c], firstSphere[c] + sphereCount[c]). The body frame of a clump
+/// is its template's principal frame, so inertia is diagonal there.
+struct ParticleStore
+{
+    // --- hot clump state ---
+    std::vector<Vec3> position;        ///< COM position, m
+    std::vector<Quat> orientation;     ///< body -> world rotation
+    std::vector<Vec3> velocity;        ///< COM velocity, m/s
+    std::vector<Vec3> angularMomentum; ///< about the COM, world frame, kg m^2/s
+    std::vector<Vec3> angularVelocity; ///< world frame, rad/s (derived from angularMomentum)
+    std::vector<Vec3> force;           ///< total contact force, N (gravity added in the integrator)
+    std::vector<Vec3> torque;          ///< contact torque about the COM, N m (without rolling friction)
+    std::vector<Real> rollingMoment;   ///< sum of |rolling-friction torque| magnitudes, N m (Eq. 11)
+    std::vector<Vec3> externalForce;   ///< user-applied constant force, N (zero unless set)
+    std::vector<Real> invMass;         ///< 1/kg
+    std::vector<Vec3> invInertia;      ///< principal 1/(kg m^2), body frame
+    // --- cold clump bookkeeping ---
+    std::vector<Real> mass;            ///< kg
+    std::vector<Vec3> inertia;         ///< principal moments, kg m^2
+    std::vector<Real> scale;           ///< size scale factor applied to the template
+    std::vector<TemplateId> templateId;
+    std::vector<MaterialId> material;
+    std::vector<std::uint32_t> firstSphere;
+    std::vector<std::uint32_t> sphereCount;
+    std::vector<std::uint64_t> id; ///< stable user-visible id
+
+    // --- spheres ---
+    std::vector<Vec3> spherePosition;   ///< world centre, m (from the owner's pose)
+    std::vector<Vec3> sphereOffset;     ///< centre in the owner's body frame, scaled, m
+    std::vector<Real> sphereRadius;     ///< scaled radius, m
+    std::vector<std::uint32_t> sphereOwner; ///< owning clump index
+    std::vector<std::uint32_t> sphereSlot;  ///< index of the sphere in its template
+
+    std::size_t ClumpCount() const { return position.size(); }
+    std::size_t SphereCount() const { return spherePosition.size(); }
+
+    /// Appends a clump of template `tpl` (id `tid`) at COM position `x` (m) with body orientation `q`,
+    /// scale `s`, material `mat` of density `rho` (kg/m^3), velocity `v` (m/s) and angular velocity
+    /// `w` (rad/s, world). Returns the clump index.
+    std::uint32_t AddClump(const ClumpTemplate& tpl, TemplateId tid, const Vec3& x, const Quat& q, Real s,
+                           MaterialId mat, Real rho, const Vec3& v, const Vec3& w);
+
+    /// World-frame angular velocity of clump c from its angular momentum and orientation.
+    Vec3 AngularVelocityFromMomentum(std::size_t c) const;
+    /// Recomputes every sphere's world position from its owner's pose.
+    void UpdateSpherePositions();
+};
+
+} // namespace grit

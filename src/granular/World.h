@@ -1,0 +1,112 @@
+// The granular world: particles, walls, materials, contact model, neighbour search and stepping.
+#pragma once
+
+#include "core/Types.h"
+#include "granular/ClumpTemplate.h"
+#include "granular/ContactList.h"
+#include "granular/ContactModel.h"
+#include "granular/Domain.h"
+#include "granular/Material.h"
+#include "granular/NeighborGrid.h"
+#include "granular/ParticleStore.h"
+#include "granular/Wall.h"
+
+#include <memory>
+#include <vector>
+
+namespace grit
+{
+
+struct WorldSettings
+{
+    Vec3 gravity = Vec3(0, 0, -9.81); ///< m/s^2
+    Domain domain;                    ///< periodic axes
+    /// Verlet skin, m. 0 means the documented default: 0.25 x the smallest sphere radius.
+    Real skin = 0;
+    /// Rebuild the neighbour list at least every this many steps (0: only when the skin requires).
+    std::size_t rebuildEvery = 0;
+};
+
+/// Owns and steps a DEM system. One step (see Integrator.h): kick dt/2, drift dt, rebuild the
+/// neighbour lists if any sphere moved more than skin/2 since the last build, contact forces,
+/// kick dt/2. Results do not depend on the thread count.
+class GranularWorld
+{
+public:
+    explicit GranularWorld(const WorldSettings& settings = {});
+
+    MaterialTable& Materials() { return mMaterials; }
+    const MaterialTable& Materials() const { return mMaterials; }
+    TemplateId AddTemplate(const ClumpTemplate& t);
+    const ClumpTemplate& Template(TemplateId id) const { return mTemplates.at(id); }
+    /// Adds a clump (see ParticleStore::AddClump); density comes from the material. Returns its index.
+    std::uint32_t AddClump(TemplateId tpl, const Vec3& x, const Quat& q = Quat::Identity(), Real scale = 1,
+                           MaterialId mat = 0, const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero());
+    /// Adds a wall; returns its index.
+    std::size_t AddWall(std::unique_ptr<Wall> wall);
+    Wall& GetWall(std::size_t k) { return *mWalls.at(k); }
+    void SetContactModel(std::unique_ptr<ContactModel> model);
+    const ContactModel* Model() const { return mModel.get(); }
+
+    /// Rayleigh time step of the current particles, s: min over spheres of
+    /// pi r sqrt(rho/G) / (0.1631 nu + 0.8766).
+    Real RayleighTimeStep() const;
+    void SetTimeStep(Real dt);
+    /// Sets dt = fraction x RayleighTimeStep().
+    void SetTimeStepFraction(Real fraction);
+    Real TimeStep() const { return mDt; }
+
+    /// Advances `steps` time steps.
+    void Step(std::size_t steps = 1);
+    /// Marks particle state as changed by the caller: neighbours and forces are rebuilt next step.
+    void Invalidate() { mDirty = true; }
+
+    ParticleStore& Particles() { return mParticles; }
+    const ParticleStore& Particles() const { return mParticles; }
+    const WorldSettings& Settings() const { return mSettings; }
+    Real Time() const { return mTime; }
+    std::uint64_t StepCount() const { return mStep; }
+    std::size_t RebuildCount() const { return mRebuilds; }
+
+    /// Translational plus rotational kinetic energy, J.
+    Real KineticEnergy() const;
+    /// Total linear momentum, kg m/s.
+    Vec3 Momentum() const;
+    /// Contacts (particle-particle, particle-wall) that carried force in the last evaluation.
+    std::size_t TouchingPairCount() const { return mPairs.TouchingCount(); }
+    std::size_t TouchingWallCount() const { return mWallContacts.TouchingCount(); }
+    /// Force the particles exert on wall k, N (fixed-order sum).
+    Vec3 WallForce(std::size_t k) const;
+    /// FNV-1a hash of positions, orientations, velocities and angular momenta.
+    std::uint64_t StateHash() const;
+    const ContactList& PairContacts() const { return mPairs; }
+    const ContactList& WallContacts() const { return mWallContacts; }
+
+private:
+    void Prepare();
+    void Rebuild();
+    bool NeedRebuild() const;
+    void ComputeForces();
+    void ComputePairForces();
+    void ComputeWallForces();
+    void Reduce();
+
+    WorldSettings mSettings;
+    MaterialTable mMaterials;
+    std::vector<ClumpTemplate> mTemplates;
+    ParticleStore mParticles;
+    std::vector<std::unique_ptr<Wall>> mWalls;
+    std::unique_ptr<ContactModel> mModel;
+    NeighborGrid mGrid;
+    ContactList mPairs, mWallContacts;
+    // CSR of contact entries per clump: pair entries are (contact << 1 | side j), wall entries contacts.
+    std::vector<std::uint32_t> mPairStart, mPairEntries, mWallStart, mWallEntries;
+    std::vector<Vec3> mReference; // sphere positions at the last rebuild
+    std::vector<std::uint32_t> mPairMaterial, mWallMaterial; // pair index per contact
+    Real mDt = 0, mTime = 0, mSkin = 0, mRange = 0;
+    std::uint64_t mStep = 0;
+    std::size_t mRebuilds = 0, mStepsSinceRebuild = 0;
+    bool mDirty = true;
+};
+
+} // namespace grit
