@@ -90,6 +90,25 @@ void Drift(ParticleStore& p, Real dt)
     }
 }
 
+void PredictContactVelocities(ParticleStore& p, const Vec3& gravity, Real h)
+{
+    const std::size_t n = p.ClumpCount();
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < n; ++c)
+    {
+        p.contactVelocity[c] = p.velocity[c] + h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
+        const Vec3 L = p.angularMomentum[c] + h * p.torque[c];
+        const Vec3& I = p.inertia[c];
+        if (I[0] == I[1] && I[1] == I[2])
+            p.contactAngularVelocity[c] = L * p.invInertia[c][0];
+        else
+        {
+            const Mat3 R = p.orientation[c].toRotationMatrix();
+            p.contactAngularVelocity[c] = R * p.invInertia[c].cwiseProduct(R.transpose() * L);
+        }
+    }
+}
+
 void UpdateAngularVelocities(ParticleStore& p)
 {
     const std::size_t n = p.ClumpCount();

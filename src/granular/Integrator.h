@@ -5,7 +5,9 @@
 // body over dt by the symmetric splitting of Dullweber, Leimkuhler & McLachlan (J. Chem. Phys. 107,
 // 1997): exact rotations about body axes x (dt/2), y (dt/2), z (dt), y (dt/2), x (dt/2). It keeps
 // |L| and L exactly in free flight and is time-reversible (second order). Spheres rotate in one step.
-// Forces at step n+1 are evaluated with the half-step velocities v(n+1/2), as in LAMMPS.
+// Velocity-dependent forces (damping, tangential spring increments) at step n+1 see the predicted
+// velocity v* = v(n+1/2) + dt/2 a(n), which differs from v(n+1) by O(dt^2) instead of the O(dt) of
+// v(n+1/2) alone; this keeps strongly damped contacts (e = 0.1) on their nominal restitution.
 #pragma once
 
 #include "core/Types.h"
@@ -20,6 +22,10 @@ void Kick(ParticleStore& p, const Vec3& gravity, Real h);
 
 /// x += dt v ; orientation advanced as a free rigid body with the current L (dt in s).
 void Drift(ParticleStore& p, Real dt);
+
+/// Fills contactVelocity and contactAngularVelocity: the half-step values advanced by h times the last
+/// accelerations (h in s, gravity in m/s^2). Rolling friction is left out of the prediction.
+void PredictContactVelocities(ParticleStore& p, const Vec3& gravity, Real h);
 
 /// Recomputes angularVelocity from angularMomentum and orientation for every clump.
 void UpdateAngularVelocities(ParticleStore& p);

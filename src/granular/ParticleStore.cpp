@@ -23,6 +23,8 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
     const Mat3 R = qn.toRotationMatrix();
     angularMomentum.push_back(R * I.cwiseProduct(R.transpose() * w));
     angularVelocity.push_back(w);
+    contactVelocity.push_back(v);
+    contactAngularVelocity.push_back(w);
     force.push_back(Vec3::Zero());
     torque.push_back(Vec3::Zero());
     rollingMoment.push_back(0);

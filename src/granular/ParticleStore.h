@@ -20,6 +20,8 @@ struct ParticleStore
     std::vector<Vec3> velocity;        ///< COM velocity, m/s
     std::vector<Vec3> angularMomentum; ///< about the COM, world frame, kg m^2/s
     std::vector<Vec3> angularVelocity; ///< world frame, rad/s (derived from angularMomentum)
+    std::vector<Vec3> contactVelocity;        ///< velocity the contact laws see (predicted to step end), m/s
+    std::vector<Vec3> contactAngularVelocity; ///< angular velocity the contact laws see, rad/s
     std::vector<Vec3> force;           ///< total contact force, N (gravity added in the integrator)
     std::vector<Vec3> torque;          ///< contact torque about the COM, N m (without rolling friction)
     std::vector<Real> rollingMoment;   ///< sum of |rolling-friction torque| magnitudes, N m (Eq. 11)

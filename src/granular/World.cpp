@@ -124,6 +124,8 @@ void GranularWorld::Prepare()
     mParticles.UpdateSpherePositions();
     UpdateAngularVelocities(mParticles);
     Rebuild();
+    mParticles.contactVelocity = mParticles.velocity;
+    mParticles.contactAngularVelocity = mParticles.angularVelocity;
     ComputeForces();
     mDirty = false;
 }
@@ -252,8 +254,8 @@ void GranularWorld::ComputePairForces()
                 const Vec3 armJ = (P.spherePosition[j] - P.position[cj]) + nrm * (rj - 0.5 * delta);
                 mPairs.armI[k] = armI;
                 mPairs.armJ[k] = armJ;
-                vrel[q] = (P.velocity[ci] + P.angularVelocity[ci].cross(armI)) -
-                          (P.velocity[cj] + P.angularVelocity[cj].cross(armJ));
+                vrel[q] = (P.contactVelocity[ci] + P.contactAngularVelocity[ci].cross(armI)) -
+                          (P.contactVelocity[cj] + P.contactAngularVelocity[cj].cross(armJ));
                 overlap[q] = delta;
                 normal[q] = nrm;
                 Rs[q] = ri * rj / reach;
@@ -312,7 +314,7 @@ void GranularWorld::ComputeWallForces()
                 }
                 const Vec3 arm = (P.spherePosition[s] - P.position[c]) - g.normal * (r - 0.5 * g.overlap);
                 mWallContacts.armI[k] = arm;
-                vrel[q] = P.velocity[c] + P.angularVelocity[c].cross(arm) - g.velocity;
+                vrel[q] = P.contactVelocity[c] + P.contactAngularVelocity[c].cross(arm) - g.velocity;
                 overlap[q] = g.overlap;
                 normal[q] = g.normal;
             }
@@ -394,6 +396,7 @@ void GranularWorld::Step(std::size_t steps)
         ++mStepsSinceRebuild;
         if (NeedRebuild())
             Rebuild();
+        PredictContactVelocities(mParticles, mSettings.gravity, h);
         ComputeForces();
         Kick(mParticles, mSettings.gravity, h);
         UpdateAngularVelocities(mParticles);
