@@ -21,7 +21,7 @@ Real DeterministicSum(std::size_t n, const std::function<Real(std::size_t)>& f)
 {
     const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
     std::vector<Real> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (blocks > 1)
     for (std::size_t b = 0; b < blocks; ++b)
     {
         Real s = 0.0;

@@ -19,5 +19,8 @@ int GetThreadCount();
 Real DeterministicSum(std::size_t n, const std::function<Real(std::size_t)>& f);
 
 constexpr std::size_t kSumBlock = 4096;
+/// Loops over fewer items than this run on one thread: below it, thread start-up costs more than
+/// it saves. (Results are the same either way.)
+constexpr std::size_t kParallelMin = 2048;
 
 } // namespace grit

@@ -1,5 +1,7 @@
+#include "core/Parallel.h"
 #include "granular/Integrator.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace grit
@@ -28,6 +30,34 @@ void SubFlow(int k, Real h, const Vec3& I, Quat& q, Vec3& pi)
     pi[b] = -s * pa + c * pb;
     q = q * AxisRotation(k, theta);
 }
+// L + h T, then rolling friction (Eq. 11), which acts against the particle's own angular velocity.
+// Taking at most the momentum along that direction makes it stop a rolling particle, never spin it
+// backwards (and hold it at rest while the other torques are smaller than the rolling moment).
+Vec3 KickedMomentum(const ParticleStore& p, std::size_t c, Real h)
+{
+    Vec3 L = p.angularMomentum[c] + h * p.torque[c];
+    const Real Mr = p.rollingMoment[c];
+    if (Mr > 0)
+    {
+        const Vec3& I = p.inertia[c];
+        Vec3 w;
+        if (I[0] == I[1] && I[1] == I[2])
+            w = L;
+        else
+        {
+            const Mat3 R = p.orientation[c].toRotationMatrix();
+            w = R * p.invInertia[c].cwiseProduct(R.transpose() * L);
+        }
+        const Real wn = w.norm();
+        if (wn > 0)
+        {
+            const Vec3 dir = w / wn;
+            const Real along = std::max(L.dot(dir), 0.0);
+            L -= std::min(h * Mr, along) * dir;
+        }
+    }
+    return L;
+}
 } // namespace
 
 Quat FreeRotation(const Quat& q0, const Vec3& L, const Vec3& I, Real dt)
@@ -55,34 +85,18 @@ Quat FreeRotation(const Quat& q0, const Vec3& L, const Vec3& I, Real dt)
 void Kick(ParticleStore& p, const Vec3& gravity, Real h)
 {
     const std::size_t n = p.ClumpCount();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
         p.velocity[c] += h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
-        Vec3 L = p.angularMomentum[c] + h * p.torque[c];
-        const Real Mr = p.rollingMoment[c];
-        if (Mr > 0)
-        {
-            // Eq. 11 acts against the particle's own angular velocity. Taking at most the momentum
-            // along that direction makes the torque stop a rolling particle, never spin it backwards.
-            const Mat3 R = p.orientation[c].toRotationMatrix();
-            const Vec3 w = R * p.invInertia[c].cwiseProduct(R.transpose() * L);
-            const Real wn = w.norm();
-            if (wn > 0)
-            {
-                const Vec3 dir = w / wn;
-                const Real along = std::max(L.dot(dir), 0.0);
-                L -= std::min(h * Mr, along) * dir;
-            }
-        }
-        p.angularMomentum[c] = L;
+        p.angularMomentum[c] = KickedMomentum(p, c, h);
     }
 }
 
 void Drift(ParticleStore& p, Real dt)
 {
     const std::size_t n = p.ClumpCount();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
         p.position[c] += dt * p.velocity[c];
@@ -93,11 +107,11 @@ void Drift(ParticleStore& p, Real dt)
 void PredictContactVelocities(ParticleStore& p, const Vec3& gravity, Real h)
 {
     const std::size_t n = p.ClumpCount();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
         p.contactVelocity[c] = p.velocity[c] + h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
-        const Vec3 L = p.angularMomentum[c] + h * p.torque[c];
+        const Vec3 L = KickedMomentum(p, c, h);
         const Vec3& I = p.inertia[c];
         if (I[0] == I[1] && I[1] == I[2])
             p.contactAngularVelocity[c] = L * p.invInertia[c][0];
@@ -112,7 +126,7 @@ void PredictContactVelocities(ParticleStore& p, const Vec3& gravity, Real h)
 void UpdateAngularVelocities(ParticleStore& p)
 {
     const std::size_t n = p.ClumpCount();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
         const Vec3& I = p.inertia[c];

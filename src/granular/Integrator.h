@@ -24,7 +24,7 @@ void Kick(ParticleStore& p, const Vec3& gravity, Real h);
 void Drift(ParticleStore& p, Real dt);
 
 /// Fills contactVelocity and contactAngularVelocity: the half-step values advanced by h times the last
-/// accelerations (h in s, gravity in m/s^2). Rolling friction is left out of the prediction.
+/// accelerations (h in s, gravity in m/s^2), rolling friction included.
 void PredictContactVelocities(ParticleStore& p, const Vec3& gravity, Real h);
 
 /// Recomputes angularVelocity from angularMomentum and orientation for every clump.

@@ -1,3 +1,4 @@
+#include "core/Parallel.h"
 #include "granular/NeighborGrid.h"
 
 #include <algorithm>
@@ -87,7 +88,7 @@ void NeighborGrid::BuildPairs(const std::vector<Vec3>& positions, const std::vec
     mThreadKeys.resize(threads);
     for (auto& v : mThreadKeys)
         v.clear();
-#pragma omp parallel
+#pragma omp parallel if (n >= kParallelMin)
     {
         const int t = omp_get_thread_num();
         const int nt = omp_get_num_threads();

@@ -1,3 +1,4 @@
+#include "core/Parallel.h"
 #include "granular/ParticleStore.h"
 
 #include "core/Error.h"
@@ -60,7 +61,7 @@ Vec3 ParticleStore::AngularVelocityFromMomentum(std::size_t c) const
 void ParticleStore::UpdateSpherePositions()
 {
     const std::size_t n = ClumpCount();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
         const std::uint32_t first = firstSphere[c], count = sphereCount[c];

@@ -147,7 +147,7 @@ void GranularWorld::Rebuild()
     // Wall candidates: per-thread contiguous sphere blocks joined in order keep the list sorted.
     const std::size_t ns = P.SphereCount();
     std::vector<std::vector<std::uint64_t>> blocks(omp_get_max_threads());
-#pragma omp parallel
+#pragma omp parallel if (ns >= kParallelMin)
     {
         const int t = omp_get_thread_num(), nt = omp_get_num_threads();
         WallContactGeometry g;
@@ -199,7 +199,7 @@ bool GranularWorld::NeedRebuild() const
     const auto& x = mParticles.spherePosition;
     const std::size_t n = x.size();
     Real worst = 0;
-#pragma omp parallel for schedule(static) reduction(max : worst)
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
     for (std::size_t s = 0; s < n; ++s)
         worst = std::max(worst, (x[s] - mReference[s]).squaredNorm());
     const Real half = 0.5 * mSkin;
@@ -220,7 +220,7 @@ void GranularWorld::ComputePairForces()
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const std::size_t nmat = mMaterials.Count();
     const Real far = mRange;
-#pragma omp parallel
+#pragma omp parallel if (chunks > 1)
     {
         Real overlap[kChunk], Rs[kChunk], ms[kChunk];
         Vec3 normal[kChunk], vrel[kChunk];
@@ -286,7 +286,7 @@ void GranularWorld::ComputeWallForces()
     const std::size_t n = mWallContacts.Size(), H = std::size_t(mModel->HistorySize());
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const std::size_t nmat = mMaterials.Count();
-#pragma omp parallel
+#pragma omp parallel if (chunks > 1)
     {
         Real overlap[kChunk], Rs[kChunk], ms[kChunk];
         Vec3 normal[kChunk], vrel[kChunk];
@@ -342,7 +342,7 @@ void GranularWorld::Reduce()
     ParticleStore& P = mParticles;
     const std::size_t nc = P.ClumpCount();
     // Each clump sums its own contacts in list order: no atomics, same bits for any thread count.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nc >= kParallelMin)
     for (std::size_t c = 0; c < nc; ++c)
     {
         Vec3 F = Vec3::Zero(), T = Vec3::Zero();
