@@ -1,0 +1,59 @@
+// The same scene gives bitwise identical state at any thread count.
+#include "Helpers.h"
+#include "core/Parallel.h"
+#include "granular/BedFill.h"
+#include "granular/Gemm.h"
+
+#include <catch2/catch.hpp>
+
+using namespace grit;
+using namespace grit::test;
+
+namespace
+{
+std::uint64_t SettleHash(int threads, bool periodic, const std::string& material)
+{
+    SetThreadCount(threads);
+    WorldSettings ws;
+    if (periodic)
+    {
+        ws.domain.periodic[0] = true;
+        ws.domain.lo = Vec3(0, 0, 0);
+        ws.domain.hi = Vec3(0.4, 0, 0);
+    }
+    GranularWorld w(ws);
+    const GemmIds ids = AddGemm(w.Materials(), material);
+    const TemplateId t = w.AddTemplate(MakeSphereChainTemplate("gemm", 2, 0.006, 0.3747));
+    for (auto& wall : MakeBoxWalls(Vec3(0, 0, 0), Vec3(0.4, 0.25, 0.6), ids.geometry, false))
+        if (!periodic || std::abs(static_cast<PlaneWall&>(*wall).Normal().x()) < 0.5)
+            w.AddWall(std::move(wall));
+    LatticeFill f;
+    f.lo = Vec3(0, 0, 0);
+    f.hi = Vec3(0.4, 0.25, 0.6);
+    f.count = 2500;
+    f.templateId = t;
+    f.material = ids.particle;
+    f.scale = {0.05, 0.9, 1.1};
+    f.velocity = 0.2;
+    FillLattice(w, f);
+    w.SetContactModel(MakeBuiltinRegistry().Create(FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin", {}));
+    w.SetTimeStepFraction(0.25);
+    REQUIRE(w.Particles().ClumpCount() >= 2000);
+    w.Step(1500);
+    REQUIRE(w.TouchingPairCount() + w.TouchingWallCount() > 300);
+    return w.StateHash();
+}
+} // namespace
+
+TEST_CASE("Settling bed of 2000+ clumps: same state hash at 1, 2 and 3 threads", "[determinism]")
+{
+    const int saved = GetThreadCount();
+    for (const auto& [periodic, material] : {std::pair{false, std::string("1636")}, std::pair{true, std::string("1308")}})
+    {
+        INFO("periodic " << periodic << ", material " << material);
+        const std::uint64_t h1 = SettleHash(1, periodic, material);
+        CHECK(SettleHash(2, periodic, material) == h1);
+        CHECK(SettleHash(3, periodic, material) == h1);
+    }
+    SetThreadCount(saved);
+}

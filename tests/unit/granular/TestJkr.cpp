@@ -1,0 +1,141 @@
+// JKR cohesion (paper Eqs. 12-13): the force-overlap curve, pull-off force, and the bond's life.
+#include "Helpers.h"
+#include "contact/HertzMindlinJkr.h"
+#include "granular/ContactParts.h"
+
+#include <catch2/catch.hpp>
+
+using namespace grit;
+using namespace grit::test;
+
+namespace
+{
+constexpr Real kE = 2.5e7, kNu = 0.25, kGamma = 9.0, kR = 0.0095; // GEMM-like, 1308's gamma
+
+// Evaluates the model on one contact with the given overlap and history; returns the normal force.
+Real ModelForce(const ContactModel& model, const PairCoeffs& c, Real delta, Real Rstar, std::vector<Real>& hist,
+                bool& touching)
+{
+    const Vec3 n = Vec3::UnitZ(), v = Vec3::Zero();
+    const Real m = 1.0;
+    const std::uint32_t pair = 0;
+    Vec3 f;
+    Real roll;
+    std::uint8_t t;
+    ContactBatch b;
+    b.count = 1;
+    b.dt = 1e-5;
+    b.overlap = &delta;
+    b.normal = &n;
+    b.relativeVelocity = &v;
+    b.Rstar = &Rstar;
+    b.mstar = &m;
+    b.pair = &pair;
+    b.pairs = &c;
+    b.history = hist.data();
+    b.force = &f;
+    b.rollingLoad = &roll;
+    b.touching = &t;
+    model.Compute(b);
+    touching = t != 0;
+    return f.z();
+}
+
+PairCoeffs Coeffs()
+{
+    MaterialTable t;
+    const MaterialId m = t.Add(Elastic("m", kE, kNu, 3300));
+    t.SetPair(m, m, Pair(0.35, 0.68, 0.0, kGamma));
+    return t.Pair(m, m);
+}
+
+// Independent a(delta): bisection on Eq. 13 over the stable branch a >= a_c.
+Real ContactRadiusBisect(Real delta, Real Estar, Real Rstar)
+{
+    const Real c = std::sqrt(kPi * kGamma / Estar);
+    auto d = [&](Real a) { return a * a / Rstar - 2 * c * std::sqrt(a); };
+    Real lo = std::pow(0.5 * c * Rstar, 2.0 / 3.0), hi = 1.0;
+    for (int k = 0; k < 200; ++k)
+    {
+        const Real mid = 0.5 * (lo + hi);
+        (d(mid) < delta ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+} // namespace
+
+TEST_CASE("JKR force-overlap curve matches Eqs. 12-13 at several points", "[jkr]")
+{
+    const PairCoeffs c = Coeffs();
+    HertzMindlinJkrModel model;
+    const Real Rstar = kR / 2;
+    const Real dc = parts::Jkr(kGamma, c.Estar, Rstar).deltaCrit;
+    for (Real delta : {1e-4, 3e-5, 1e-5, 1e-6, 0.0, 0.3 * dc, 0.9 * dc})
+    {
+        std::vector<Real> hist(4, 0.0);
+        hist[3] = 1; // already bonded
+        bool touching = false;
+        const Real f = ModelForce(model, c, delta, Rstar, hist, touching);
+        const Real a = ContactRadiusBisect(delta, c.Estar, Rstar);
+        const Real want = -4 * std::sqrt(kPi * kGamma * c.Estar) * std::pow(a, 1.5) + 4 * c.Estar * a * a * a / (3 * Rstar);
+        INFO("delta = " << delta);
+        CHECK(touching);
+        CHECK(f == Approx(want).epsilon(1e-9));
+    }
+}
+
+TEST_CASE("JKR: bond forms at touch, persists past it, breaks at delta_c with -(5/3) pi gamma R*", "[jkr]")
+{
+    const PairCoeffs c = Coeffs();
+    HertzMindlinJkrModel model;
+    const Real Rstar = kR / 2;
+    const parts::Jkr jkr(kGamma, c.Estar, Rstar);
+    // Analytic end of the branch: a_c = (pi gamma R*^2 / (4 E*))^(1/3), delta_c = a_c^2/R* - 2 sqrt(pi gamma a_c / E*).
+    const Real ac = std::cbrt(kPi * kGamma * Rstar * Rstar / (4 * c.Estar));
+    const Real dcWant = ac * ac / Rstar - 2 * std::sqrt(kPi * kGamma * ac / c.Estar);
+    CHECK(jkr.deltaCrit == Approx(dcWant).epsilon(1e-12));
+    CHECK(model.InteractionRange(c, Rstar) == Approx(-dcWant).epsilon(1e-12));
+    std::vector<Real> hist(4, 0.0);
+    bool touching = true;
+    // Approaching from a gap: no force until touch.
+    CHECK(ModelForce(model, c, 0.5 * dcWant, Rstar, hist, touching) == 0.0);
+    CHECK_FALSE(touching);
+    ModelForce(model, c, 1e-6, Rstar, hist, touching);
+    CHECK(touching);
+    // Separating: still bonded just above delta_c, with the displacement-controlled minimum force there.
+    const Real fEnd = ModelForce(model, c, dcWant * (1 - 1e-9), Rstar, hist, touching);
+    CHECK(touching);
+    CHECK(fEnd == Approx(-5.0 / 3.0 * kPi * kGamma * Rstar).epsilon(1e-4));
+    ModelForce(model, c, dcWant * (1 + 1e-6), Rstar, hist, touching);
+    CHECK_FALSE(touching);
+    CHECK(hist[3] == 0.0);
+}
+
+TEST_CASE("JKR pull-off under force control: -3 pi gamma R* within 0.5 %", "[jkr]")
+{
+    // A sphere bonded to a rigid plane, pulled by an external force ramped slowly until it leaves.
+    const Real ramp = GENERATE(8.0, 16.0); // ramp time, s
+    Scene s = MakeScene(kR);
+    auto& w = *s.world;
+    const MaterialId m = w.Materials().Add(Elastic("m", kE, kNu, 3300));
+    const MaterialId wall = w.Materials().Add(Rigid("wall"));
+    w.Materials().SetPair(m, m, Pair(0.35, 0.68, 0, kGamma));
+    w.Materials().SetPair(m, wall, Pair(0.1, 0.68, 0, kGamma));
+    w.SetContactModel(std::make_unique<HertzMindlinJkrModel>());
+    w.AddWall(std::make_unique<PlaneWall>(Vec3::Zero(), Vec3::UnitZ(), wall));
+    w.AddClump(s.sphere, Vec3(0, 0, kR - 1e-7), Quat::Identity(), 1, m);
+    w.SetTimeStepFraction(0.2);
+    const Real Fpull = 3 * kPi * kGamma * kR; // R* = R against a flat wall
+    Real maxTension = 0;
+    for (std::size_t k = 0; w.Time() < 2 * ramp && k < 100000000; ++k)
+    {
+        w.Particles().externalForce[0] = Vec3(0, 0, 1.5 * Fpull * w.Time() / ramp);
+        w.Step();
+        if (w.TouchingWallCount() == 0 && w.Time() > 0.1)
+            break;
+        maxTension = std::max(maxTension, w.WallForce(0).z());
+    }
+    INFO("ramp " << ramp << " s");
+    CHECK(w.TouchingWallCount() == 0);
+    CHECK(maxTension == Approx(Fpull).epsilon(0.005));
+}
