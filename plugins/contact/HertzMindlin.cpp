@@ -2,6 +2,8 @@
 
 #include "granular/ContactParts.h"
 
+#include <cmath>
+
 namespace grit
 {
 
@@ -40,16 +42,17 @@ void HertzMindlinModel::Compute(const ContactBatch& b) const
         const Vec3& v = b.relativeVelocity[k];
         const Real R = b.Rstar[k], m = b.mstar[k];
         const Real a = parts::HertzContactRadius(R, delta);
-        // Normal: Hertz (Eq. 1) plus viscoelastic damping (Eqs. 4-7).
+        // Eqs. 4 and 10 with S_n = 2 E* a, S_t = 8 G* a: both dampers scale with sqrt(a m*).
+        const Real am = std::sqrt(a * m);
+        // Normal: Hertz (Eq. 1, F = 4/3 E* a delta) plus viscoelastic damping (Eqs. 4-7).
         const Real vn = n.dot(v);
-        const Real cn = parts::DampingCoefficient(c.beta, parts::NormalStiffness(c.Estar, a), m);
-        Real Fn = parts::HertzForce(c.Estar, R, delta) - cn * vn;
+        Real Fn = 4.0 / 3.0 * c.Estar * a * delta - c.dampN * am * vn;
         if (clip && Fn < 0)
             Fn = 0;
         // Tangential: Mindlin spring with history (Eqs. 8-9), damping (Eq. 10), Coulomb limit.
         const Vec3 vt = v - vn * n;
         const Real St = parts::TangentialStiffness(c.Gstar, a);
-        const Real ct = parts::DampingCoefficient(c.beta, St, m);
+        const Real ct = c.dampT * am;
         Vec3 xi(hist[0], hist[1], hist[2]);
         const Vec3 Ft = parts::MindlinTangential(xi, n, vt, b.dt, St, ct, c.mus, Fn);
         hist[0] = xi.x();

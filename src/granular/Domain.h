@@ -19,14 +19,18 @@ struct Domain
     bool AnyPeriodic() const { return periodic[0] || periodic[1] || periodic[2]; }
     Real Length(int k) const { return hi[k] - lo[k]; }
 
-    /// Minimum-image form of a separation vector d (m).
+    /// Minimum-image form of a separation vector d (m) whose components are below 1.5 L (true for
+    /// positions wrapped at the last rebuild, which is how the engine uses it).
     Vec3 MinImage(Vec3 d) const
     {
         for (int k = 0; k < 3; ++k)
             if (periodic[k])
             {
-                const Real L = Length(k);
-                d[k] -= L * std::nearbyint(d[k] / L);
+                const Real L = hi[k] - lo[k];
+                if (d[k] > 0.5 * L)
+                    d[k] -= L;
+                else if (d[k] < -0.5 * L)
+                    d[k] += L;
             }
         return d;
     }

@@ -73,6 +73,9 @@ void MaterialTable::SetPair(MaterialId a, MaterialId b, const PairProps& p)
     c.Estar = 1.0 / (invE(A) + invE(B));
     c.Gstar = 1.0 / (invG(A) + invG(B));
     c.beta = DampingRatioFromRestitution(p.restitution);
+    // Damping prefactors so the inner loop needs one square root: sqrt(S m*) = sqrt(2 E* a m*).
+    c.dampN = 2.0 * std::sqrt(5.0 / 6.0) * c.beta * std::sqrt(2.0 * c.Estar);
+    c.dampT = 2.0 * std::sqrt(5.0 / 6.0) * c.beta * std::sqrt(8.0 * c.Gstar);
     c.mus = p.staticFriction;
     c.mur = p.rollingFriction;
     c.gamma = p.surfaceEnergy;

@@ -220,6 +220,7 @@ void GranularWorld::ComputePairForces()
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const std::size_t nmat = mMaterials.Count();
     const Real far = mRange;
+    const bool periodic = mSettings.domain.AnyPeriodic();
 #pragma omp parallel if (chunks > 1)
     {
         Real overlap[kChunk], Rs[kChunk], ms[kChunk];
@@ -233,19 +234,22 @@ void GranularWorld::ComputePairForces()
             {
                 const std::size_t q = k - b;
                 const std::uint32_t i = KeyFirst(mPairs.key[k]), j = KeySecond(mPairs.key[k]);
-                const std::uint32_t ci = P.sphereOwner[i], cj = P.sphereOwner[j];
-                pair[q] = std::uint32_t(P.material[ci] * nmat + P.material[cj]);
-                const Vec3 d = mSettings.domain.MinImage(P.spherePosition[i] - P.spherePosition[j]);
+                const Vec3 d = periodic ? mSettings.domain.MinImage(P.spherePosition[i] - P.spherePosition[j])
+                                        : Vec3(P.spherePosition[i] - P.spherePosition[j]);
                 const Real ri = P.sphereRadius[i], rj = P.sphereRadius[j];
                 const Real reach = ri + rj, d2 = d.squaredNorm();
+                // Most listed pairs are inside the skin but not touching: leave before loading more.
                 if (d2 >= (reach + far) * (reach + far) || d2 == 0)
                 {
                     overlap[q] = kFar;
                     normal[q] = Vec3::UnitZ();
                     vrel[q].setZero();
                     Rs[q] = ms[q] = 1;
+                    pair[q] = 0;
                     continue;
                 }
+                const std::uint32_t ci = P.sphereOwner[i], cj = P.sphereOwner[j];
+                pair[q] = std::uint32_t(P.material[ci] * nmat + P.material[cj]);
                 const Real dist = std::sqrt(d2);
                 const Vec3 nrm = d / dist;
                 const Real delta = reach - dist;
@@ -353,18 +357,20 @@ void GranularWorld::Reduce()
             if (!mPairs.touching[k])
                 continue;
             const Vec3& f = mPairs.force[k];
+            const Vec3& arm = (entry & 1) ? mPairs.armJ[k] : mPairs.armI[k];
             if (entry & 1)
             {
                 F -= f;
-                T -= mPairs.armJ[k].cross(f);
-                M += mPairs.rollingLoad[k] * mPairs.armJ[k].norm();
+                T -= arm.cross(f);
             }
             else
             {
                 F += f;
-                T += mPairs.armI[k].cross(f);
-                M += mPairs.rollingLoad[k] * mPairs.armI[k].norm();
+                T += arm.cross(f);
             }
+            const Real roll = mPairs.rollingLoad[k];
+            if (roll != 0) // mu_r = 0 for most materials: skip the square root
+                M += roll * arm.norm();
         }
         for (std::uint32_t e = mWallStart[c]; e < mWallStart[c + 1]; ++e)
         {
@@ -374,7 +380,8 @@ void GranularWorld::Reduce()
             const Vec3& f = mWallContacts.force[k];
             F += f;
             T += mWallContacts.armI[k].cross(f);
-            M += mWallContacts.rollingLoad[k] * mWallContacts.armI[k].norm();
+            if (mWallContacts.rollingLoad[k] != 0)
+                M += mWallContacts.rollingLoad[k] * mWallContacts.armI[k].norm();
         }
         P.force[c] = F;
         P.torque[c] = T;
