@@ -55,11 +55,14 @@ int Run(const std::map<std::string, std::string>& a)
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
+    const auto& T = w->Times();
+    std::printf("phases (s): integrate %.3f rebuild %.3f pairs %.3f walls %.3f reduce %.3f\n", T.integrate,
+                T.rebuild, T.pairs, T.walls, T.reduce);
     const double contacts = double(w->TouchingPairCount() * 2 + w->TouchingWallCount()) / double(spec.n);
     std::printf("grit n=%zu spheres_per_clump=%d threads=%d steps=%zu seconds=%.3f particle_steps_per_s=%.4e "
-                "contacts_per_particle=%.2f rebuilds=%zu peak_rss_mb=%.1f\n",
+                "contacts_per_particle=%.2f listed_pairs_per_particle=%.2f rebuilds=%zu peak_rss_mb=%.1f\n",
                 spec.n, spec.spheres, GetThreadCount(), steps, sec, double(spec.n) * steps / sec, contacts,
-                w->RebuildCount() - r0, ru.ru_maxrss / 1024.0);
+                double(w->PairContacts().Size()) / double(spec.n), w->RebuildCount() - r0, ru.ru_maxrss / 1024.0);
     return 0;
 }
 

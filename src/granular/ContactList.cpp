@@ -26,10 +26,8 @@ void ContactList::Rebuild(std::vector<std::uint64_t>& newKeys)
     key.swap(newKeys);
     history.swap(newHistory);
     touching.swap(newTouching);
-    force.assign(n, Vec3::Zero());
-    armI.assign(n, Vec3::Zero());
-    armJ.assign(n, Vec3::Zero());
-    rollingLoad.assign(n, 0.0);
+    result.assign(n, Result());
+    point.assign(n, Vec3::Zero());
 }
 
 std::size_t ContactList::TouchingCount() const

@@ -1,5 +1,6 @@
-#include "core/Parallel.h"
 #include "granular/Integrator.h"
+
+#include "core/Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,24 +31,27 @@ void SubFlow(int k, Real h, const Vec3& I, Quat& q, Vec3& pi)
     pi[b] = -s * pa + c * pb;
     q = q * AxisRotation(k, theta);
 }
-// L + h T, then rolling friction (Eq. 11), which acts against the particle's own angular velocity.
-// Taking at most the momentum along that direction makes it stop a rolling particle, never spin it
-// backwards (and hold it at rest while the other torques are smaller than the rolling moment).
-Vec3 KickedMomentum(const ParticleStore& p, std::size_t c, Real h)
+
+bool Isotropic(const Vec3& I) { return I[0] == I[1] && I[1] == I[2]; }
+} // namespace
+
+Vec3 AngularVelocity(const ParticleStore& p, std::size_t c, const Vec3& L, const Quat& q)
 {
-    Vec3 L = p.angularMomentum[c] + h * p.torque[c];
+    if (Isotropic(p.inertia[c]))
+        return L * p.invInertia[c][0];
+    return q * p.invInertia[c].cwiseProduct(q.conjugate() * L);
+}
+
+Vec3 KickedMomentum(const ParticleStore& p, std::size_t c, const Vec3& L0, Real h, const Quat& q)
+{
+    Vec3 L = L0 + h * p.torque[c];
     const Real Mr = p.rollingMoment[c];
     if (Mr > 0)
     {
-        const Vec3& I = p.inertia[c];
-        Vec3 w;
-        if (I[0] == I[1] && I[1] == I[2])
-            w = L;
-        else
-        {
-            const Mat3 R = p.orientation[c].toRotationMatrix();
-            w = R * p.invInertia[c].cwiseProduct(R.transpose() * L);
-        }
+        // Eq. 11 acts against the particle's own angular velocity. Taking at most the momentum
+        // along that direction makes it stop a rolling particle, never spin it backwards (and hold
+        // it at rest while the other torques are smaller than the rolling moment).
+        const Vec3 w = AngularVelocity(p, c, L, q);
         const Real wn = w.norm();
         if (wn > 0)
         {
@@ -58,19 +62,32 @@ Vec3 KickedMomentum(const ParticleStore& p, std::size_t c, Real h)
     }
     return L;
 }
-} // namespace
 
 Quat FreeRotation(const Quat& q0, const Vec3& L, const Vec3& I, Real dt)
 {
-    if (I[0] == I[1] && I[1] == I[2])
+    if (Isotropic(I))
     {
-        // Isotropic body: omega = L / I is constant; rotate about it in one exact step.
-        const Vec3 w = L / I[0];
-        const Real angle = w.norm() * dt;
-        if (angle == 0)
+        // Isotropic body: omega = L / I is constant; rotate about it in one exact step,
+        // q <- (cos(angle/2), sin(angle/2) axis) q. DEM steps turn by tiny angles, where the series
+        // below equals sin and cos to round-off and costs far less than calling them.
+        const Vec3 w = L * (1.0 / I[0]);
+        const Real w2 = w.squaredNorm();
+        if (w2 == 0)
             return q0;
-        Quat q = Quat(Eigen::AngleAxis<Real>(angle, w.normalized())) * q0;
-        return q.normalized();
+        const Real wn = std::sqrt(w2), x = 0.5 * wn * dt, x2 = x * x;
+        Real c, sOverW;
+        if (x < 1e-3)
+        {
+            c = 1.0 - x2 / 2.0 + x2 * x2 / 24.0;
+            sOverW = 0.5 * dt * (1.0 - x2 / 6.0 + x2 * x2 / 120.0); // sin(x) / |w|
+        }
+        else
+        {
+            c = std::cos(x);
+            sOverW = std::sin(x) / wn;
+        }
+        const Quat dq(c, sOverW * w.x(), sOverW * w.y(), sOverW * w.z());
+        return (dq * q0).normalized();
     }
     Quat q = q0;
     Vec3 pi = q.conjugate() * L;
@@ -82,59 +99,46 @@ Quat FreeRotation(const Quat& q0, const Vec3& L, const Vec3& I, Real dt)
     return q.normalized();
 }
 
-void Kick(ParticleStore& p, const Vec3& gravity, Real h)
+Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std::vector<Vec3>& reference)
+{
+    const std::size_t n = p.ClumpCount();
+    Real worst = 0;
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
+    for (std::size_t c = 0; c < n; ++c)
+    {
+        const Vec3 a = (p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity;
+        // Kick dt/2 (the rolling limiter needs the orientation the torques were computed with).
+        p.velocity[c] += h * a;
+        const Vec3 L = KickedMomentum(p, c, p.angularMomentum[c], h, p.orientation[c]);
+        p.angularMomentum[c] = L;
+        // Drift dt.
+        p.position[c] += dt * p.velocity[c];
+        const Quat q = FreeRotation(p.orientation[c], L, p.inertia[c], dt);
+        p.orientation[c] = q;
+        // Contact velocities predicted to the end of the step with the last accelerations.
+        p.contactVelocity[c] = p.velocity[c] + h * a;
+        p.contactAngularVelocity[c] = AngularVelocity(p, c, KickedMomentum(p, c, L, h, q), q);
+        worst = std::max(worst, p.UpdateClumpSpheres(c, reference));
+    }
+    return worst;
+}
+
+void EndStep(ParticleStore& p, const Vec3& gravity, Real h)
 {
     const std::size_t n = p.ClumpCount();
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
         p.velocity[c] += h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
-        p.angularMomentum[c] = KickedMomentum(p, c, h);
+        p.angularMomentum[c] = KickedMomentum(p, c, p.angularMomentum[c], h, p.orientation[c]);
+        p.angularVelocity[c] = AngularVelocity(p, c, p.angularMomentum[c], p.orientation[c]);
     }
 }
 
-void Drift(ParticleStore& p, Real dt)
+void ResetContactVelocities(ParticleStore& p)
 {
-    const std::size_t n = p.ClumpCount();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t c = 0; c < n; ++c)
-    {
-        p.position[c] += dt * p.velocity[c];
-        p.orientation[c] = FreeRotation(p.orientation[c], p.angularMomentum[c], p.inertia[c], dt);
-    }
-}
-
-void PredictContactVelocities(ParticleStore& p, const Vec3& gravity, Real h)
-{
-    const std::size_t n = p.ClumpCount();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t c = 0; c < n; ++c)
-    {
-        p.contactVelocity[c] = p.velocity[c] + h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
-        const Vec3 L = KickedMomentum(p, c, h);
-        const Vec3& I = p.inertia[c];
-        if (I[0] == I[1] && I[1] == I[2])
-            p.contactAngularVelocity[c] = L * p.invInertia[c][0];
-        else
-        {
-            const Mat3 R = p.orientation[c].toRotationMatrix();
-            p.contactAngularVelocity[c] = R * p.invInertia[c].cwiseProduct(R.transpose() * L);
-        }
-    }
-}
-
-void UpdateAngularVelocities(ParticleStore& p)
-{
-    const std::size_t n = p.ClumpCount();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t c = 0; c < n; ++c)
-    {
-        const Vec3& I = p.inertia[c];
-        if (I[0] == I[1] && I[1] == I[2])
-            p.angularVelocity[c] = p.angularMomentum[c] * p.invInertia[c][0];
-        else
-            p.angularVelocity[c] = p.AngularVelocityFromMomentum(c);
-    }
+    p.contactVelocity = p.velocity;
+    p.contactAngularVelocity = p.angularVelocity;
 }
 
 } // namespace grit

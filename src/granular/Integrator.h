@@ -4,34 +4,41 @@
 // Rotation: the world angular momentum L is kicked like v; the drift rotates the body as a free rigid
 // body over dt by the symmetric splitting of Dullweber, Leimkuhler & McLachlan (J. Chem. Phys. 107,
 // 1997): exact rotations about body axes x (dt/2), y (dt/2), z (dt), y (dt/2), x (dt/2). It keeps
-// |L| and L exactly in free flight and is time-reversible (second order). Spheres rotate in one step.
-// Velocity-dependent forces (damping, tangential spring increments) at step n+1 see the predicted
-// velocity v* = v(n+1/2) + dt/2 a(n), which differs from v(n+1) by O(dt^2) instead of the O(dt) of
-// v(n+1/2) alone; this keeps strongly damped contacts (e = 0.1) on their nominal restitution.
+// L exactly in free flight and is time-reversible (second order). Spheres rotate in one exact step.
+// Velocity-dependent contact terms (damping, tangential spring increments) at step n+1 see the
+// predicted velocity v* = v(n+1/2) + dt/2 a(n), which differs from v(n+1) by O(dt^2) instead of the
+// O(dt) of v(n+1/2) alone; this keeps strongly damped contacts (e = 0.1) on their nominal restitution.
+// The per-clump work of a step is fused into two passes (BeginStep, EndStep) to read memory once.
 #pragma once
 
 #include "core/Types.h"
 #include "granular/ParticleStore.h"
 
+#include <vector>
+
 namespace grit
 {
 
-/// v += h (F + F_ext)/m + h g ; L += h T ; then rolling friction (Eq. 11) removes at most h M_r of
-/// angular momentum along the particle's own angular velocity, never reversing it. h in s, g in m/s^2.
-void Kick(ParticleStore& p, const Vec3& gravity, Real h);
+/// First half of a step for every clump: kick dt/2 with the last forces, drift dt, predict the
+/// contact velocities, and refresh sphere positions and kinematics. Returns the largest squared
+/// sphere displacement from `reference` (m^2). h = dt/2 (s), gravity in m/s^2.
+Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std::vector<Vec3>& reference);
 
-/// x += dt v ; orientation advanced as a free rigid body with the current L (dt in s).
-void Drift(ParticleStore& p, Real dt);
+/// Second half: kick dt/2 with the new forces and update angular velocities.
+void EndStep(ParticleStore& p, const Vec3& gravity, Real h);
 
-/// Fills contactVelocity and contactAngularVelocity: the half-step values advanced by h times the last
-/// accelerations (h in s, gravity in m/s^2), rolling friction included.
-void PredictContactVelocities(ParticleStore& p, const Vec3& gravity, Real h);
+/// Sets contact velocities to the current velocities (before the first force evaluation).
+void ResetContactVelocities(ParticleStore& p);
 
-/// Recomputes angularVelocity from angularMomentum and orientation for every clump.
-void UpdateAngularVelocities(ParticleStore& p);
+/// World angular momentum L + h T after a kick of h (s), with rolling friction (Eq. 11) removing at
+/// most h M_r of momentum along the particle's own angular velocity, never reversing it.
+Vec3 KickedMomentum(const ParticleStore& p, std::size_t c, const Vec3& L, Real h, const Quat& q);
+
+/// Angular velocity (rad/s, world) of clump c with orientation q for world angular momentum L.
+Vec3 AngularVelocity(const ParticleStore& p, std::size_t c, const Vec3& L, const Quat& q);
 
 /// Rotates body orientation q by one free-rigid-body step dt with body-frame principal inertia I
-/// (kg m^2) and world angular momentum L (kg m^2/s). Exposed for tests.
+/// (kg m^2) and world angular momentum L (kg m^2/s).
 Quat FreeRotation(const Quat& q, const Vec3& L, const Vec3& I, Real dt);
 
 } // namespace grit

@@ -3,6 +3,7 @@
 
 #include "core/Error.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace grit
@@ -39,6 +40,7 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
     material.push_back(mat);
     firstSphere.push_back(static_cast<std::uint32_t>(SphereCount()));
     sphereCount.push_back(static_cast<std::uint32_t>(tpl.BodySpheres().size()));
+    centred.push_back(tpl.BodySpheres().size() == 1 && tpl.BodySpheres()[0].center.isZero(0));
     id.push_back(c);
     std::uint32_t slot = 0;
     for (const auto& bs : tpl.BodySpheres())
@@ -48,7 +50,9 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
         spherePosition.push_back(x + R * (bs.center * s));
         sphereOwner.push_back(c);
         sphereSlot.push_back(slot++);
+        sphereKinematics.push_back({});
     }
+    UpdateClumpSpheres(c, {});
     return c;
 }
 
@@ -58,22 +62,38 @@ Vec3 ParticleStore::AngularVelocityFromMomentum(std::size_t c) const
     return R * invInertia[c].cwiseProduct(R.transpose() * angularMomentum[c]);
 }
 
+Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference)
+{
+    const std::uint32_t first = firstSphere[c], count = sphereCount[c];
+    const Mat3 R = centred[c] ? Mat3::Identity() : orientation[c].toRotationMatrix();
+    Real worst = 0;
+    for (std::uint32_t k = first; k < first + count; ++k)
+    {
+        const Vec3 arm = centred[c] ? Vec3::Zero() : Vec3(R * sphereOffset[k]);
+        const Vec3 x = position[c] + arm;
+        spherePosition[k] = x;
+        SphereKinematics& s = sphereKinematics[k];
+        s.x = x;
+        s.r = sphereRadius[k];
+        s.arm = arm;
+        s.invMass = invMass[c];
+        s.v = contactVelocity[c];
+        s.w = contactAngularVelocity[c];
+        s.material = material[c];
+        s.owner = std::uint32_t(c);
+        if (!reference.empty())
+            worst = std::max(worst, (x - reference[k]).squaredNorm());
+    }
+    return worst;
+}
+
 void ParticleStore::UpdateSpherePositions()
 {
     const std::size_t n = ClumpCount();
+    const std::vector<Vec3> none;
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
-    {
-        const std::uint32_t first = firstSphere[c], count = sphereCount[c];
-        if (count == 1 && sphereOffset[first].isZero(0))
-        {
-            spherePosition[first] = position[c];
-            continue;
-        }
-        const Mat3 R = orientation[c].toRotationMatrix();
-        for (std::uint32_t k = first; k < first + count; ++k)
-            spherePosition[k] = position[c] + R * sphereOffset[k];
-    }
+        UpdateClumpSpheres(c, none);
 }
 
 } // namespace grit

@@ -9,6 +9,20 @@
 namespace grit
 {
 
+/// What the contact loops read of one sphere, packed so a pair touches two records only. Filled
+/// each step from the owner's state (position after the drift, predicted contact velocities).
+struct SphereKinematics
+{
+    Vec3 x = Vec3::Zero();   ///< world centre, m
+    Real r = 0;              ///< radius, m
+    Vec3 arm = Vec3::Zero(); ///< centre minus owner's COM, world frame, m
+    Real invMass = 0;        ///< owner's 1/mass, 1/kg
+    Vec3 v = Vec3::Zero();   ///< owner's contact velocity (COM), m/s
+    Vec3 w = Vec3::Zero();   ///< owner's contact angular velocity, rad/s
+    MaterialId material = 0;
+    std::uint32_t owner = 0;
+};
+
 /// Hot per-clump arrays (state and accumulators) apart from cold bookkeeping, and per-sphere arrays.
 /// Clump c owns spheres [firstSphere[c], firstSphere[c] + sphereCount[c]). The body frame of a clump
 /// is its template's principal frame, so inertia is diagonal there.
@@ -36,6 +50,7 @@ struct ParticleStore
     std::vector<MaterialId> material;
     std::vector<std::uint32_t> firstSphere;
     std::vector<std::uint32_t> sphereCount;
+    std::vector<std::uint8_t> centred; ///< 1: one sphere at the COM (no rotation needed for it)
     std::vector<std::uint64_t> id; ///< stable user-visible id
 
     // --- spheres ---
@@ -44,6 +59,7 @@ struct ParticleStore
     std::vector<Real> sphereRadius;     ///< scaled radius, m
     std::vector<std::uint32_t> sphereOwner; ///< owning clump index
     std::vector<std::uint32_t> sphereSlot;  ///< index of the sphere in its template
+    std::vector<SphereKinematics> sphereKinematics; ///< contact-loop view of each sphere (derived)
 
     std::size_t ClumpCount() const { return position.size(); }
     std::size_t SphereCount() const { return spherePosition.size(); }
@@ -56,8 +72,11 @@ struct ParticleStore
 
     /// World-frame angular velocity of clump c from its angular momentum and orientation.
     Vec3 AngularVelocityFromMomentum(std::size_t c) const;
-    /// Recomputes every sphere's world position from its owner's pose.
+    /// Recomputes every sphere's world position and kinematics record from its owner's state.
     void UpdateSpherePositions();
+    /// Same for the spheres of clump c; returns the largest squared distance (m^2) of those spheres
+    /// from `reference` (or 0 if it is empty).
+    Real UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference);
 };
 
 } // namespace grit

@@ -6,6 +6,7 @@
 #include "granular/Integrator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <omp.h>
 
@@ -121,11 +122,12 @@ void GranularWorld::Prepare()
         }
     }
     mSkin = mSettings.skin > 0 ? mSettings.skin : (rmin < 1e300 ? 0.25 * rmin : 0.0);
+    for (std::size_t c = 0; c < mParticles.ClumpCount(); ++c)
+        mParticles.angularVelocity[c] =
+            AngularVelocity(mParticles, c, mParticles.angularMomentum[c], mParticles.orientation[c]);
+    ResetContactVelocities(mParticles);
     mParticles.UpdateSpherePositions();
-    UpdateAngularVelocities(mParticles);
     Rebuild();
-    mParticles.contactVelocity = mParticles.velocity;
-    mParticles.contactAngularVelocity = mParticles.angularVelocity;
     ComputeForces();
     mDirty = false;
 }
@@ -161,182 +163,219 @@ void GranularWorld::Rebuild()
         keys.insert(keys.end(), b.begin(), b.end());
     mWallContacts.Rebuild(keys);
 
-    // Per-clump entry lists in contact order, for the fixed-order reduction.
+    // Reduction index: per sphere, where its side-i contacts start in the sorted lists; per clump,
+    // the contacts where it is side j, in contact order.
     const std::size_t nc = P.ClumpCount();
-    auto buildCsr = [nc](std::size_t count, auto ownerOf, int sides, std::vector<std::uint32_t>& start,
-                         std::vector<std::uint32_t>& entries) {
-        start.assign(nc + 1, 0);
-        for (std::size_t k = 0; k < count; ++k)
-            for (int s = 0; s < sides; ++s)
-                ++start[ownerOf(k, s) + 1];
-        for (std::size_t c = 0; c < nc; ++c)
-            start[c + 1] += start[c];
-        entries.resize(start[nc]);
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t k = 0; k < count; ++k)
-            for (int s = 0; s < sides; ++s)
-                entries[fill[ownerOf(k, s)]++] = std::uint32_t(sides == 2 ? (k << 1 | s) : k);
+    auto firstBySphere = [ns](const std::vector<std::uint64_t>& sorted, std::vector<std::uint32_t>& start) {
+        start.assign(ns + 1, 0);
+        for (std::uint64_t key : sorted)
+            ++start[KeyFirst(key) + 1];
+        for (std::size_t s = 0; s < ns; ++s)
+            start[s + 1] += start[s];
     };
-    buildCsr(
-        mPairs.Size(),
-        [&](std::size_t k, int s) {
-            return P.sphereOwner[s ? KeySecond(mPairs.key[k]) : KeyFirst(mPairs.key[k])];
-        },
-        2, mPairStart, mPairEntries);
-    buildCsr(
-        mWallContacts.Size(), [&](std::size_t k, int) { return P.sphereOwner[KeyFirst(mWallContacts.key[k])]; }, 1,
-        mWallStart, mWallEntries);
+    firstBySphere(mPairs.key, mSpherePairStart);
+    firstBySphere(mWallContacts.key, mSphereWallStart);
+    mSideJStart.assign(nc + 1, 0);
+    for (std::uint64_t key : mPairs.key)
+        ++mSideJStart[P.sphereOwner[KeySecond(key)] + 1];
+    for (std::size_t c = 0; c < nc; ++c)
+        mSideJStart[c + 1] += mSideJStart[c];
+    mSideJEntries.resize(mPairs.Size());
+    {
+        std::vector<std::uint32_t> fill(mSideJStart.begin(), mSideJStart.end() - 1);
+        for (std::size_t k = 0; k < mPairs.Size(); ++k)
+            mSideJEntries[fill[P.sphereOwner[KeySecond(mPairs.key[k])]]++] = std::uint32_t(k);
+    }
 
     mReference = P.spherePosition;
     mStepsSinceRebuild = 0;
     ++mRebuilds;
 }
 
-bool GranularWorld::NeedRebuild() const
+bool GranularWorld::NeedRebuild(Real worstDisplacement2) const
 {
     if (mSettings.rebuildEvery > 0 && mStepsSinceRebuild >= mSettings.rebuildEvery)
         return true;
-    const auto& x = mParticles.spherePosition;
-    const std::size_t n = x.size();
-    Real worst = 0;
-#pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
-    for (std::size_t s = 0; s < n; ++s)
-        worst = std::max(worst, (x[s] - mReference[s]).squaredNorm());
     const Real half = 0.5 * mSkin;
-    return worst > half * half;
+    return worstDisplacement2 > half * half;
 }
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point& t)
+{
+    const Clock::time_point now = Clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+}
+} // namespace
 
 void GranularWorld::ComputeForces()
 {
+    auto t = Clock::now();
     ComputePairForces();
+    mTimes.pairs += Since(t);
     ComputeWallForces();
+    mTimes.walls += Since(t);
     Reduce();
+    mTimes.reduce += Since(t);
 }
+
+namespace
+{
+// Chunk-local inputs of one model call, plus the arms the engine needs afterwards.
+struct Chunk
+{
+    Real overlap[kChunk], Rs[kChunk], ms[kChunk], roll[kChunk];
+    Vec3 normal[kChunk], vrel[kChunk], armI[kChunk], armJ[kChunk], force[kChunk];
+    std::uint32_t pair[kChunk];
+
+    void SetFar(std::size_t q)
+    {
+        overlap[q] = kFar;
+        normal[q] = Vec3::UnitZ();
+        vrel[q].setZero();
+        Rs[q] = ms[q] = 1;
+        pair[q] = 0;
+    }
+    ContactBatch Batch(std::size_t count, Real dt, const PairCoeffs* pairs, ContactList& list, std::size_t first)
+    {
+        ContactBatch b;
+        b.count = count;
+        b.dt = dt;
+        b.overlap = overlap;
+        b.normal = normal;
+        b.relativeVelocity = vrel;
+        b.Rstar = Rs;
+        b.mstar = ms;
+        b.pair = pair;
+        b.pairs = pairs;
+        b.history = list.history.data() + first * std::size_t(list.historySize);
+        b.force = force;
+        b.rollingLoad = roll;
+        b.touching = list.touching.data() + first;
+        return b;
+    }
+};
+} // namespace
 
 void GranularWorld::ComputePairForces()
 {
-    const ParticleStore& P = mParticles;
-    const std::size_t n = mPairs.Size(), H = std::size_t(mModel->HistorySize());
+    const std::vector<SphereKinematics>& K = mParticles.sphereKinematics;
+    const std::size_t n = mPairs.Size();
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const std::size_t nmat = mMaterials.Count();
     const Real far = mRange;
     const bool periodic = mSettings.domain.AnyPeriodic();
 #pragma omp parallel if (chunks > 1)
     {
-        Real overlap[kChunk], Rs[kChunk], ms[kChunk];
-        Vec3 normal[kChunk], vrel[kChunk];
-        std::uint32_t pair[kChunk];
+        Chunk ch;
 #pragma omp for schedule(static)
-        for (std::size_t ch = 0; ch < chunks; ++ch)
+        for (std::size_t c = 0; c < chunks; ++c)
         {
-            const std::size_t b = ch * kChunk, e = std::min(n, b + kChunk);
+            const std::size_t b = c * kChunk, e = std::min(n, b + kChunk);
             for (std::size_t k = b; k < e; ++k)
             {
                 const std::size_t q = k - b;
-                const std::uint32_t i = KeyFirst(mPairs.key[k]), j = KeySecond(mPairs.key[k]);
-                const Vec3 d = periodic ? mSettings.domain.MinImage(P.spherePosition[i] - P.spherePosition[j])
-                                        : Vec3(P.spherePosition[i] - P.spherePosition[j]);
-                const Real ri = P.sphereRadius[i], rj = P.sphereRadius[j];
-                const Real reach = ri + rj, d2 = d.squaredNorm();
-                // Most listed pairs are inside the skin but not touching: leave before loading more.
+                const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
+                const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
+                const Vec3 d = periodic ? mSettings.domain.MinImage(A.x - B.x) : Vec3(A.x - B.x);
+                const Real reach = A.r + B.r, d2 = d.squaredNorm();
+                // Most listed pairs are inside the skin but not touching: leave early.
                 if (d2 >= (reach + far) * (reach + far) || d2 == 0)
                 {
-                    overlap[q] = kFar;
-                    normal[q] = Vec3::UnitZ();
-                    vrel[q].setZero();
-                    Rs[q] = ms[q] = 1;
-                    pair[q] = 0;
+                    ch.SetFar(q);
                     continue;
                 }
-                const std::uint32_t ci = P.sphereOwner[i], cj = P.sphereOwner[j];
-                pair[q] = std::uint32_t(P.material[ci] * nmat + P.material[cj]);
                 const Real dist = std::sqrt(d2);
-                const Vec3 nrm = d / dist;
+                const Vec3 nrm = d * (1.0 / dist); // one division, not three
                 const Real delta = reach - dist;
                 // Contact point halfway through the overlap; arms from each clump's COM.
-                const Vec3 armI = (P.spherePosition[i] - P.position[ci]) - nrm * (ri - 0.5 * delta);
-                const Vec3 armJ = (P.spherePosition[j] - P.position[cj]) + nrm * (rj - 0.5 * delta);
-                mPairs.armI[k] = armI;
-                mPairs.armJ[k] = armJ;
-                vrel[q] = (P.contactVelocity[ci] + P.contactAngularVelocity[ci].cross(armI)) -
-                          (P.contactVelocity[cj] + P.contactAngularVelocity[cj].cross(armJ));
-                overlap[q] = delta;
-                normal[q] = nrm;
-                Rs[q] = ri * rj / reach;
-                ms[q] = 1.0 / (P.invMass[ci] + P.invMass[cj]);
+                const Vec3 armI = A.arm - nrm * (A.r - 0.5 * delta);
+                const Vec3 armJ = B.arm + nrm * (B.r - 0.5 * delta);
+                ch.armI[q] = armI;
+                ch.armJ[q] = armJ;
+                ch.vrel[q] = (A.v + A.w.cross(armI)) - (B.v + B.w.cross(armJ));
+                ch.overlap[q] = delta;
+                ch.normal[q] = nrm;
+                ch.Rs[q] = A.r * B.r / reach;
+                ch.ms[q] = 1.0 / (A.invMass + B.invMass);
+                ch.pair[q] = std::uint32_t(A.material * nmat + B.material);
             }
-            ContactBatch batch;
-            batch.count = e - b;
-            batch.dt = mDt;
-            batch.overlap = overlap;
-            batch.normal = normal;
-            batch.relativeVelocity = vrel;
-            batch.Rstar = Rs;
-            batch.mstar = ms;
-            batch.pair = pair;
-            batch.pairs = mMaterials.AllPairs().data();
-            batch.history = mPairs.history.data() + b * H;
-            batch.force = mPairs.force.data() + b;
-            batch.rollingLoad = mPairs.rollingLoad.data() + b;
-            batch.touching = mPairs.touching.data() + b;
-            mModel->Compute(batch);
+            mModel->Compute(ch.Batch(e - b, mDt, mMaterials.AllPairs().data(), mPairs, b));
+            // Torques and rolling moments while the chunk is in cache.
+            for (std::size_t k = b; k < e; ++k)
+            {
+                const std::size_t q = k - b;
+                ContactList::Result& r = mPairs.result[k];
+                if (!mPairs.touching[k])
+                {
+                    r = ContactList::Result();
+                    continue;
+                }
+                const Vec3& f = ch.force[q];
+                r.force = f;
+                r.torqueI = ch.armI[q].cross(f);
+                r.torqueJ = f.cross(ch.armJ[q]);
+                const bool rolls = ch.roll[q] != 0; // mu_r = 0 for most materials: skip the roots
+                r.rollI = rolls ? ch.roll[q] * ch.armI[q].norm() : 0.0;
+                r.rollJ = rolls ? ch.roll[q] * ch.armJ[q].norm() : 0.0;
+            }
         }
     }
 }
 
 void GranularWorld::ComputeWallForces()
 {
+    const std::vector<SphereKinematics>& K = mParticles.sphereKinematics;
     const ParticleStore& P = mParticles;
-    const std::size_t n = mWallContacts.Size(), H = std::size_t(mModel->HistorySize());
+    const std::size_t n = mWallContacts.Size();
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const std::size_t nmat = mMaterials.Count();
 #pragma omp parallel if (chunks > 1)
     {
-        Real overlap[kChunk], Rs[kChunk], ms[kChunk];
-        Vec3 normal[kChunk], vrel[kChunk];
-        std::uint32_t pair[kChunk];
+        Chunk ch;
         WallContactGeometry g;
 #pragma omp for schedule(static)
-        for (std::size_t ch = 0; ch < chunks; ++ch)
+        for (std::size_t c = 0; c < chunks; ++c)
         {
-            const std::size_t b = ch * kChunk, e = std::min(n, b + kChunk);
+            const std::size_t b = c * kChunk, e = std::min(n, b + kChunk);
             for (std::size_t k = b; k < e; ++k)
             {
                 const std::size_t q = k - b;
-                const std::uint32_t s = KeyFirst(mWallContacts.key[k]), w = KeySecond(mWallContacts.key[k]);
-                const std::uint32_t c = P.sphereOwner[s];
-                const Real r = P.sphereRadius[s];
-                pair[q] = std::uint32_t(P.material[c] * nmat + mWalls[w]->material);
-                Rs[q] = r; // a flat wall has infinite radius: R* = r
-                ms[q] = P.mass[c];
-                if (!mWalls[w]->Query(P.spherePosition[s], r, mRange, g))
+                const SphereKinematics& A = K[KeyFirst(mWallContacts.key[k])];
+                const Wall& wall = *mWalls[KeySecond(mWallContacts.key[k])];
+                if (!wall.Query(A.x, A.r, mRange, g))
                 {
-                    overlap[q] = kFar;
-                    normal[q] = Vec3::UnitZ();
-                    vrel[q].setZero();
+                    ch.SetFar(q);
                     continue;
                 }
-                const Vec3 arm = (P.spherePosition[s] - P.position[c]) - g.normal * (r - 0.5 * g.overlap);
-                mWallContacts.armI[k] = arm;
-                vrel[q] = P.contactVelocity[c] + P.contactAngularVelocity[c].cross(arm) - g.velocity;
-                overlap[q] = g.overlap;
-                normal[q] = g.normal;
+                const Vec3 arm = A.arm - g.normal * (A.r - 0.5 * g.overlap);
+                ch.armI[q] = arm;
+                mWallContacts.point[k] = A.x - A.arm + arm;
+                ch.vrel[q] = A.v + A.w.cross(arm) - g.velocity;
+                ch.overlap[q] = g.overlap;
+                ch.normal[q] = g.normal;
+                ch.Rs[q] = A.r; // a flat wall has infinite radius: R* = r
+                ch.ms[q] = P.mass[A.owner];
+                ch.pair[q] = std::uint32_t(A.material * nmat + wall.material);
             }
-            ContactBatch batch;
-            batch.count = e - b;
-            batch.dt = mDt;
-            batch.overlap = overlap;
-            batch.normal = normal;
-            batch.relativeVelocity = vrel;
-            batch.Rstar = Rs;
-            batch.mstar = ms;
-            batch.pair = pair;
-            batch.pairs = mMaterials.AllPairs().data();
-            batch.history = mWallContacts.history.data() + b * H;
-            batch.force = mWallContacts.force.data() + b;
-            batch.rollingLoad = mWallContacts.rollingLoad.data() + b;
-            batch.touching = mWallContacts.touching.data() + b;
-            mModel->Compute(batch);
+            mModel->Compute(ch.Batch(e - b, mDt, mMaterials.AllPairs().data(), mWallContacts, b));
+            for (std::size_t k = b; k < e; ++k)
+            {
+                const std::size_t q = k - b;
+                ContactList::Result& r = mWallContacts.result[k];
+                if (!mWallContacts.touching[k])
+                {
+                    r = ContactList::Result();
+                    continue;
+                }
+                r.force = ch.force[q];
+                r.torqueI = ch.armI[q].cross(ch.force[q]);
+                r.rollI = ch.roll[q] != 0 ? ch.roll[q] * ch.armI[q].norm() : 0.0;
+            }
         }
     }
 }
@@ -345,43 +384,35 @@ void GranularWorld::Reduce()
 {
     ParticleStore& P = mParticles;
     const std::size_t nc = P.ClumpCount();
-    // Each clump sums its own contacts in list order: no atomics, same bits for any thread count.
+    // Each clump sums its own contacts in a fixed order: first those where it is side i (a contiguous
+    // range, the list being sorted by i), then those where it is side j, then its wall contacts. No
+    // atomics: the same bits for any thread count. Non-touching contacts hold zeros.
 #pragma omp parallel for schedule(static) if (nc >= kParallelMin)
     for (std::size_t c = 0; c < nc; ++c)
     {
         Vec3 F = Vec3::Zero(), T = Vec3::Zero();
         Real M = 0;
-        for (std::uint32_t e = mPairStart[c]; e < mPairStart[c + 1]; ++e)
+        const std::uint32_t s0 = P.firstSphere[c], s1 = s0 + P.sphereCount[c];
+        for (std::uint32_t k = mSpherePairStart[s0]; k < mSpherePairStart[s1]; ++k)
         {
-            const std::uint32_t entry = mPairEntries[e], k = entry >> 1;
-            if (!mPairs.touching[k])
-                continue;
-            const Vec3& f = mPairs.force[k];
-            const Vec3& arm = (entry & 1) ? mPairs.armJ[k] : mPairs.armI[k];
-            if (entry & 1)
-            {
-                F -= f;
-                T -= arm.cross(f);
-            }
-            else
-            {
-                F += f;
-                T += arm.cross(f);
-            }
-            const Real roll = mPairs.rollingLoad[k];
-            if (roll != 0) // mu_r = 0 for most materials: skip the square root
-                M += roll * arm.norm();
+            const ContactList::Result& r = mPairs.result[k];
+            F += r.force;
+            T += r.torqueI;
+            M += r.rollI;
         }
-        for (std::uint32_t e = mWallStart[c]; e < mWallStart[c + 1]; ++e)
+        for (std::uint32_t e = mSideJStart[c]; e < mSideJStart[c + 1]; ++e)
         {
-            const std::uint32_t k = mWallEntries[e];
-            if (!mWallContacts.touching[k])
-                continue;
-            const Vec3& f = mWallContacts.force[k];
-            F += f;
-            T += mWallContacts.armI[k].cross(f);
-            if (mWallContacts.rollingLoad[k] != 0)
-                M += mWallContacts.rollingLoad[k] * mWallContacts.armI[k].norm();
+            const ContactList::Result& r = mPairs.result[mSideJEntries[e]];
+            F -= r.force;
+            T += r.torqueJ;
+            M += r.rollJ;
+        }
+        for (std::uint32_t k = mSphereWallStart[s0]; k < mSphereWallStart[s1]; ++k)
+        {
+            const ContactList::Result& r = mWallContacts.result[k];
+            F += r.force;
+            T += r.torqueI;
+            M += r.rollI;
         }
         P.force[c] = F;
         P.torque[c] = T;
@@ -396,17 +427,19 @@ void GranularWorld::Step(std::size_t steps)
     const Real h = 0.5 * mDt;
     for (std::size_t s = 0; s < steps; ++s)
     {
-        Kick(mParticles, mSettings.gravity, h);
-        Drift(mParticles, mDt);
-        UpdateAngularVelocities(mParticles);
-        mParticles.UpdateSpherePositions();
+        auto t = Clock::now();
+        const Real worst = BeginStep(mParticles, mSettings.gravity, h, mDt, mReference);
+        mTimes.integrate += Since(t);
         ++mStepsSinceRebuild;
-        if (NeedRebuild())
+        if (NeedRebuild(worst))
+        {
             Rebuild();
-        PredictContactVelocities(mParticles, mSettings.gravity, h);
+            mTimes.rebuild += Since(t);
+        }
         ComputeForces();
-        Kick(mParticles, mSettings.gravity, h);
-        UpdateAngularVelocities(mParticles);
+        t = Clock::now();
+        EndStep(mParticles, mSettings.gravity, h);
+        mTimes.integrate += Since(t);
         mTime += mDt;
         ++mStep;
     }
@@ -432,8 +465,8 @@ Vec3 GranularWorld::WallForce(std::size_t w) const
 {
     Vec3 f = Vec3::Zero();
     for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
-        if (KeySecond(mWallContacts.key[k]) == w && mWallContacts.touching[k])
-            f -= mWallContacts.force[k];
+        if (KeySecond(mWallContacts.key[k]) == w)
+            f -= mWallContacts.result[k].force;
     return f;
 }
 

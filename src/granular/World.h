@@ -80,12 +80,19 @@ public:
     /// FNV-1a hash of positions, orientations, velocities and angular momenta.
     std::uint64_t StateHash() const;
     const ContactList& PairContacts() const { return mPairs; }
+    /// Wall-clock seconds spent per phase since construction: integrate (both halves), rebuild,
+    /// pair forces, wall forces, reduction.
+    struct PhaseTimes
+    {
+        double integrate = 0, rebuild = 0, pairs = 0, walls = 0, reduce = 0;
+    };
+    const PhaseTimes& Times() const { return mTimes; }
     const ContactList& WallContacts() const { return mWallContacts; }
 
 private:
     void Prepare();
     void Rebuild();
-    bool NeedRebuild() const;
+    bool NeedRebuild(Real worstDisplacement2) const;
     void ComputeForces();
     void ComputePairForces();
     void ComputeWallForces();
@@ -99,14 +106,14 @@ private:
     std::unique_ptr<ContactModel> mModel;
     NeighborGrid mGrid;
     ContactList mPairs, mWallContacts;
-    // CSR of contact entries per clump: pair entries are (contact << 1 | side j), wall entries contacts.
-    std::vector<std::uint32_t> mPairStart, mPairEntries, mWallStart, mWallEntries;
+    // Reduction index (see Reduce): side-i ranges per sphere, side-j contacts per clump.
+    std::vector<std::uint32_t> mSpherePairStart, mSphereWallStart, mSideJStart, mSideJEntries;
     std::vector<Vec3> mReference; // sphere positions at the last rebuild
-    std::vector<std::uint32_t> mPairMaterial, mWallMaterial; // pair index per contact
     Real mDt = 0, mTime = 0, mSkin = 0, mRange = 0;
     std::uint64_t mStep = 0;
     std::size_t mRebuilds = 0, mStepsSinceRebuild = 0;
     bool mDirty = true;
+    PhaseTimes mTimes;
 };
 
 } // namespace grit
