@@ -13,7 +13,15 @@ add_executable(grit_tests
   unit/granular/TestDeterminism.cpp
   unit/granular/TestNeighborGrid.cpp
   unit/granular/TestMaterial.cpp
+  unit/granular/TestPluginLoading.cpp
 )
 target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_tests PRIVATE grit_plugins Catch2::Catch2)
+# The test plugin resolves grit's symbols from the test executable, which exports them.
+add_library(grit_test_plugin MODULE plugins/LinearSpringPlugin.cpp)
+target_link_libraries(grit_test_plugin PRIVATE Eigen3::Eigen)
+target_include_directories(grit_test_plugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
+set_target_properties(grit_tests PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(grit_tests grit_test_plugin)
+target_compile_definitions(grit_tests PRIVATE GRIT_TEST_PLUGIN_PATH="$<TARGET_FILE:grit_test_plugin>")
 catch_discover_tests(grit_tests)

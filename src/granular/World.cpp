@@ -17,6 +17,7 @@ namespace
 {
 constexpr std::size_t kChunk = 256; // contacts per model call
 constexpr Real kFar = -1e300;       // overlap reported for pairs far out of range
+constexpr int kMaxHistory = 8;      // history Reals per contact a model may keep
 } // namespace
 
 GranularWorld::GranularWorld(const WorldSettings& settings) : mSettings(settings)
@@ -57,6 +58,8 @@ std::size_t GranularWorld::AddWall(std::unique_ptr<Wall> wall)
 void GranularWorld::SetContactModel(std::unique_ptr<ContactModel> model)
 {
     Require(model != nullptr, "world: contact model is null");
+    Require(model->HistorySize() >= 0 && model->HistorySize() <= kMaxHistory, "contact model '", model->Name(),
+            "': history size ", model->HistorySize(), " outside [0, ", kMaxHistory, "]");
     mModel = std::move(model);
     mPairs = ContactList();
     mWallContacts = ContactList();
@@ -240,7 +243,7 @@ struct Chunk
         Rs[q] = ms[q] = 1;
         pair[q] = 0;
     }
-    ContactBatch Batch(std::size_t count, Real dt, const PairCoeffs* pairs, ContactList& list, std::size_t first)
+    ContactBatch Batch(std::size_t count, Real dt, const PairCoeffs* pairs)
     {
         ContactBatch b;
         b.count = count;
@@ -252,10 +255,8 @@ struct Chunk
         b.mstar = ms;
         b.pair = pair;
         b.pairs = pairs;
-        b.history = list.history.data() + first * std::size_t(list.historySize);
         b.force = force;
         b.rollingLoad = roll;
-        b.touching = list.touching.data() + first;
         return b;
     }
 };
@@ -263,30 +264,55 @@ struct Chunk
 
 void GranularWorld::ComputePairForces()
 {
+    // The history length is a compile-time constant for the common models, so its copies unroll.
+    switch (mModel->HistorySize())
+    {
+    case 3:
+        return PairForces<3>();
+    case 4:
+        return PairForces<4>();
+    default:
+        return PairForces<0>();
+    }
+}
+
+template <int kHistory> void GranularWorld::PairForces()
+{
     const std::vector<SphereKinematics>& K = mParticles.sphereKinematics;
     const std::size_t n = mPairs.Size();
+    const std::size_t H = kHistory > 0 ? std::size_t(kHistory) : std::size_t(mModel->HistorySize());
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const std::size_t nmat = mMaterials.Count();
     const Real far = mRange;
     const bool periodic = mSettings.domain.AnyPeriodic();
+    const Domain box = mSettings.domain;
 #pragma omp parallel if (chunks > 1)
     {
         Chunk ch;
+        std::uint32_t index[kChunk];
+        Real history[kChunk * kMaxHistory];
+        std::uint8_t touching[kChunk];
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < chunks; ++c)
         {
             const std::size_t b = c * kChunk, e = std::min(n, b + kChunk);
+            // Listed pairs out of range are settled here (no force, history released) so the model
+            // only sees pairs that can interact, packed densely.
+            std::size_t m = 0;
             for (std::size_t k = b; k < e; ++k)
             {
-                const std::size_t q = k - b;
                 const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
                 const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
-                const Vec3 d = periodic ? mSettings.domain.MinImage(A.x - B.x) : Vec3(A.x - B.x);
+                Vec3 d = A.x - B.x;
+                if (periodic)
+                    d = box.MinImage(d);
                 const Real reach = A.r + B.r, d2 = d.squaredNorm();
-                // Most listed pairs are inside the skin but not touching: leave early.
                 if (d2 >= (reach + far) * (reach + far) || d2 == 0)
                 {
-                    ch.SetFar(q);
+                    for (std::size_t h = 0; h < H; ++h)
+                        mPairs.history[k * H + h] = 0.0;
+                    mPairs.touching[k] = 0;
+                    mPairs.result[k] = ContactList::Result();
                     continue;
                 }
                 const Real dist = std::sqrt(d2);
@@ -295,22 +321,33 @@ void GranularWorld::ComputePairForces()
                 // Contact point halfway through the overlap; arms from each clump's COM.
                 const Vec3 armI = A.arm - nrm * (A.r - 0.5 * delta);
                 const Vec3 armJ = B.arm + nrm * (B.r - 0.5 * delta);
-                ch.armI[q] = armI;
-                ch.armJ[q] = armJ;
-                ch.vrel[q] = (A.v + A.w.cross(armI)) - (B.v + B.w.cross(armJ));
-                ch.overlap[q] = delta;
-                ch.normal[q] = nrm;
-                ch.Rs[q] = A.r * B.r / reach;
-                ch.ms[q] = 1.0 / (A.invMass + B.invMass);
-                ch.pair[q] = std::uint32_t(A.material * nmat + B.material);
+                ch.armI[m] = armI;
+                ch.armJ[m] = armJ;
+                ch.vrel[m] = (A.v + A.w.cross(armI)) - (B.v + B.w.cross(armJ));
+                ch.overlap[m] = delta;
+                ch.normal[m] = nrm;
+                ch.Rs[m] = A.r * B.r / reach;
+                ch.ms[m] = 1.0 / (A.invMass + B.invMass);
+                ch.pair[m] = std::uint32_t(A.material * nmat + B.material);
+                const Real* from = mPairs.history.data() + k * H;
+                for (std::size_t h = 0; h < H; ++h)
+                    history[m * H + h] = from[h];
+                index[m++] = std::uint32_t(k);
             }
-            mModel->Compute(ch.Batch(e - b, mDt, mMaterials.AllPairs().data(), mPairs, b));
-            // Torques and rolling moments while the chunk is in cache.
-            for (std::size_t k = b; k < e; ++k)
+            ContactBatch batch = ch.Batch(m, mDt, mMaterials.AllPairs().data());
+            batch.history = history;
+            batch.touching = touching;
+            mModel->Compute(batch);
+            // Scatter back, with torques and rolling moments, while the chunk is in cache.
+            for (std::size_t q = 0; q < m; ++q)
             {
-                const std::size_t q = k - b;
+                const std::size_t k = index[q];
+                Real* to = mPairs.history.data() + k * H;
+                for (std::size_t h = 0; h < H; ++h)
+                    to[h] = history[q * H + h];
+                mPairs.touching[k] = touching[q];
                 ContactList::Result& r = mPairs.result[k];
-                if (!mPairs.touching[k])
+                if (!touching[q])
                 {
                     r = ContactList::Result();
                     continue;
@@ -362,7 +399,10 @@ void GranularWorld::ComputeWallForces()
                 ch.ms[q] = P.mass[A.owner];
                 ch.pair[q] = std::uint32_t(A.material * nmat + wall.material);
             }
-            mModel->Compute(ch.Batch(e - b, mDt, mMaterials.AllPairs().data(), mWallContacts, b));
+            ContactBatch batch = ch.Batch(e - b, mDt, mMaterials.AllPairs().data());
+            batch.history = mWallContacts.history.data() + b * std::size_t(mWallContacts.historySize);
+            batch.touching = mWallContacts.touching.data() + b;
+            mModel->Compute(batch);
             for (std::size_t k = b; k < e; ++k)
             {
                 const std::size_t q = k - b;

@@ -95,6 +95,7 @@ private:
     bool NeedRebuild(Real worstDisplacement2) const;
     void ComputeForces();
     void ComputePairForces();
+    template <int kHistory> void PairForces();
     void ComputeWallForces();
     void Reduce();
 
