@@ -1,5 +1,7 @@
 #include "granular/ContactList.h"
 
+#include "core/Parallel.h"
+
 #include <algorithm>
 
 namespace grit
@@ -9,18 +11,26 @@ void ContactList::Rebuild(std::vector<std::uint64_t>& newKeys)
 {
     const std::size_t n = newKeys.size();
     const std::size_t h = std::size_t(historySize);
-    std::vector<Real> newHistory(n * h, 0.0);
-    std::vector<std::uint8_t> newTouching(n, 0);
-    // Both lists are sorted, so one merge pass carries every surviving history.
-    std::size_t o = 0;
-    for (std::size_t k = 0; k < n; ++k)
+    std::vector<Real> newHistory(n * h);
+    std::vector<std::uint8_t> newTouching(n);
+    // Both lists are sorted: each block of new keys finds its start in the old list by bisection,
+    // then carries surviving histories by a merge. Blocks are fixed, so any thread count gives the
+    // same result (it is a copy, not a sum, in any case).
+    constexpr std::size_t kBlock = 8192;
+    const std::size_t blocks = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static) if (blocks > 1)
+    for (std::size_t b = 0; b < blocks; ++b)
     {
-        while (o < key.size() && key[o] < newKeys[k])
-            ++o;
-        if (o < key.size() && key[o] == newKeys[k])
+        const std::size_t first = b * kBlock, last = std::min(n, first + kBlock);
+        std::size_t o = std::size_t(std::lower_bound(key.begin(), key.end(), newKeys[first]) - key.begin());
+        for (std::size_t k = first; k < last; ++k)
         {
-            std::copy_n(history.begin() + o * h, h, newHistory.begin() + k * h);
-            newTouching[k] = touching[o];
+            while (o < key.size() && key[o] < newKeys[k])
+                ++o;
+            const bool kept = o < key.size() && key[o] == newKeys[k];
+            for (std::size_t q = 0; q < h; ++q)
+                newHistory[k * h + q] = kept ? history[o * h + q] : 0.0;
+            newTouching[k] = kept ? touching[o] : 0;
         }
     }
     key.swap(newKeys);

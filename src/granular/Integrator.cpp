@@ -118,7 +118,20 @@ Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std
         // Contact velocities predicted to the end of the step with the last accelerations.
         p.contactVelocity[c] = p.velocity[c] + h * a;
         p.contactAngularVelocity[c] = AngularVelocity(p, c, KickedMomentum(p, c, L, h, q), q);
-        worst = std::max(worst, p.UpdateClumpSpheres(c, reference));
+        if (p.centred[c])
+        {
+            // One sphere at the COM (the common case): no rotation to apply to it.
+            const std::uint32_t k = p.firstSphere[c];
+            SphereKinematics& s = p.sphereKinematics[k];
+            s.x = p.position[c];
+            s.v = p.contactVelocity[c];
+            s.w = p.contactAngularVelocity[c];
+            p.spherePosition[k] = s.x;
+            if (!reference.empty())
+                worst = std::max(worst, (s.x - reference[k]).squaredNorm());
+        }
+        else
+            worst = std::max(worst, p.UpdateClumpSpheres(c, reference));
     }
     return worst;
 }
