@@ -35,6 +35,39 @@ struct Domain
         return d;
     }
 
+    /// Minimum image for the inner loops: the periodic axes and their lengths, unpacked once.
+    struct Image
+    {
+        int count = 0;
+        int axis[3] = {0, 0, 0};
+        Real length[3] = {0, 0, 0}, half[3] = {0, 0, 0};
+        Vec3 operator()(Vec3 d) const
+        {
+            for (int q = 0; q < count; ++q)
+            {
+                const int k = axis[q];
+                if (d[k] > half[q])
+                    d[k] -= length[q];
+                else if (d[k] < -half[q])
+                    d[k] += length[q];
+            }
+            return d;
+        }
+    };
+    Image MakeImage() const
+    {
+        Image im;
+        for (int k = 0; k < 3; ++k)
+            if (periodic[k])
+            {
+                im.axis[im.count] = k;
+                im.length[im.count] = hi[k] - lo[k];
+                im.half[im.count] = 0.5 * (hi[k] - lo[k]);
+                ++im.count;
+            }
+        return im;
+    }
+
     /// Position x wrapped into the periodic interval (m).
     Vec3 Wrap(Vec3 x) const
     {

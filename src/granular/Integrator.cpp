@@ -33,6 +33,78 @@ void SubFlow(int k, Real h, const Vec3& I, Quat& q, Vec3& pi)
 }
 
 bool Isotropic(const Vec3& I) { return I[0] == I[1] && I[1] == I[2]; }
+
+// Rolling friction on an isotropic body: L is parallel to omega, so the limiter of KickedMomentum
+// reduces |L| by at most the impulse `rollImpulse` (N m s) and never below zero.
+inline Vec3 SphereKick(const Vec3& L, Real rollImpulse, Real invI)
+{
+    (void)invI;
+    if (rollImpulse <= 0)
+        return L;
+    const Real l = L.norm();
+    if (l == 0)
+        return L;
+    return L * (std::max(l - rollImpulse, 0.0) / l);
+}
+
+// Isotropic rotation step, shared with FreeRotation.
+inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt)
+{
+    const Real w2 = w.squaredNorm();
+    if (w2 == 0)
+        return q0;
+    // q <- (cos(angle/2), sin(angle/2) axis) q. DEM steps turn by tiny angles, where the series
+    // below equals sin and cos to round-off and costs far less than calling them.
+    const Real wn = std::sqrt(w2), x = 0.5 * wn * dt, x2 = x * x;
+    Real c, sOverW;
+    if (x < 1e-3)
+    {
+        c = 1.0 - x2 / 2.0 + x2 * x2 / 24.0;
+        sOverW = 0.5 * dt * (1.0 - x2 / 6.0 + x2 * x2 / 120.0); // sin(x) / |w|
+    }
+    else
+    {
+        c = std::cos(x);
+        sOverW = std::sin(x) / wn;
+    }
+    // Hamilton product dq * q0 written out, then renormalised.
+    const Real dw = c, dx = sOverW * w.x(), dy = sOverW * w.y(), dz = sOverW * w.z();
+    const Real qw = q0.w(), qx = q0.x(), qy = q0.y(), qz = q0.z();
+    const Real rw = dw * qw - dx * qx - dy * qy - dz * qz;
+    const Real rx = dw * qx + dx * qw + dy * qz - dz * qy;
+    const Real ry = dw * qy - dx * qz + dy * qw + dz * qx;
+    const Real rz = dw * qz + dx * qy - dy * qx + dz * qw;
+    const Real inv = 1.0 / std::sqrt(rw * rw + rx * rx + ry * ry + rz * rz);
+    return Quat(rw * inv, rx * inv, ry * inv, rz * inv);
+}
+
+// BeginStep for a lone isotropic sphere at its COM: the same operations as the general path, with
+// omega = L / I and no sphere offset.
+inline Real BeginStepSphere(ParticleStore& p, std::size_t c, const Vec3& gravity, Real h, Real dt,
+                            const std::vector<Vec3>& reference)
+{
+    const Vec3 a = (p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity;
+    const Real invI = p.invInertia[c][0];
+    const Real roll = h * p.rollingMoment[c];
+    const Vec3 v = p.velocity[c] + h * a;
+    const Vec3 L = SphereKick(p.angularMomentum[c] + h * p.torque[c], roll, invI);
+    p.velocity[c] = v;
+    p.angularMomentum[c] = L;
+    const Vec3 x = p.position[c] + dt * v;
+    p.position[c] = x;
+    p.orientation[c] = RotateIsotropic(p.orientation[c], L * invI, dt);
+    const Vec3 vc = v + h * a;
+    const Vec3 wc = SphereKick(L + h * p.torque[c], roll, invI) * invI;
+    p.contactVelocity[c] = vc;
+    p.contactAngularVelocity[c] = wc;
+    const std::uint32_t k = p.firstSphere[c];
+    SphereKinematics& s = p.sphereKinematics[k];
+    s.x = x;
+    s.v = vc;
+    s.w = wc;
+    p.spherePosition[k] = x;
+    return reference.empty() ? 0.0 : (x - reference[k]).squaredNorm();
+}
 } // namespace
 
 Vec3 AngularVelocity(const ParticleStore& p, std::size_t c, const Vec3& L, const Quat& q)
@@ -66,29 +138,7 @@ Vec3 KickedMomentum(const ParticleStore& p, std::size_t c, const Vec3& L0, Real 
 Quat FreeRotation(const Quat& q0, const Vec3& L, const Vec3& I, Real dt)
 {
     if (Isotropic(I))
-    {
-        // Isotropic body: omega = L / I is constant; rotate about it in one exact step,
-        // q <- (cos(angle/2), sin(angle/2) axis) q. DEM steps turn by tiny angles, where the series
-        // below equals sin and cos to round-off and costs far less than calling them.
-        const Vec3 w = L * (1.0 / I[0]);
-        const Real w2 = w.squaredNorm();
-        if (w2 == 0)
-            return q0;
-        const Real wn = std::sqrt(w2), x = 0.5 * wn * dt, x2 = x * x;
-        Real c, sOverW;
-        if (x < 1e-3)
-        {
-            c = 1.0 - x2 / 2.0 + x2 * x2 / 24.0;
-            sOverW = 0.5 * dt * (1.0 - x2 / 6.0 + x2 * x2 / 120.0); // sin(x) / |w|
-        }
-        else
-        {
-            c = std::cos(x);
-            sOverW = std::sin(x) / wn;
-        }
-        const Quat dq(c, sOverW * w.x(), sOverW * w.y(), sOverW * w.z());
-        return (dq * q0).normalized();
-    }
+        return RotateIsotropic(q0, L * (1.0 / I[0]), dt); // omega = L / I is constant
     Quat q = q0;
     Vec3 pi = q.conjugate() * L;
     SubFlow(0, 0.5 * dt, I, q, pi);
@@ -106,6 +156,11 @@ Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
+        if (p.simple[c])
+        {
+            worst = std::max(worst, BeginStepSphere(p, c, gravity, h, dt, reference));
+            continue;
+        }
         const Vec3 a = (p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity;
         // Kick dt/2 (the rolling limiter needs the orientation the torques were computed with).
         p.velocity[c] += h * a;
@@ -118,20 +173,7 @@ Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std
         // Contact velocities predicted to the end of the step with the last accelerations.
         p.contactVelocity[c] = p.velocity[c] + h * a;
         p.contactAngularVelocity[c] = AngularVelocity(p, c, KickedMomentum(p, c, L, h, q), q);
-        if (p.centred[c])
-        {
-            // One sphere at the COM (the common case): no rotation to apply to it.
-            const std::uint32_t k = p.firstSphere[c];
-            SphereKinematics& s = p.sphereKinematics[k];
-            s.x = p.position[c];
-            s.v = p.contactVelocity[c];
-            s.w = p.contactAngularVelocity[c];
-            p.spherePosition[k] = s.x;
-            if (!reference.empty())
-                worst = std::max(worst, (s.x - reference[k]).squaredNorm());
-        }
-        else
-            worst = std::max(worst, p.UpdateClumpSpheres(c, reference));
+        worst = std::max(worst, p.UpdateClumpSpheres(c, reference));
     }
     return worst;
 }
@@ -142,6 +184,15 @@ void EndStep(ParticleStore& p, const Vec3& gravity, Real h)
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
+        if (p.simple[c])
+        {
+            // Lone isotropic sphere: the same kick with omega = L / I.
+            p.velocity[c] += h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
+            const Real invI = p.invInertia[c][0];
+            p.angularMomentum[c] = SphereKick(p.angularMomentum[c] + h * p.torque[c], h * p.rollingMoment[c], invI);
+            p.angularVelocity[c] = p.angularMomentum[c] * invI;
+            continue;
+        }
         p.velocity[c] += h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
         p.angularMomentum[c] = KickedMomentum(p, c, p.angularMomentum[c], h, p.orientation[c]);
         p.angularVelocity[c] = AngularVelocity(p, c, p.angularMomentum[c], p.orientation[c]);

@@ -41,6 +41,7 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
     firstSphere.push_back(static_cast<std::uint32_t>(SphereCount()));
     sphereCount.push_back(static_cast<std::uint32_t>(tpl.BodySpheres().size()));
     centred.push_back(tpl.BodySpheres().size() == 1 && tpl.BodySpheres()[0].center.isZero(0));
+    simple.push_back(centred.back() && I[0] == I[1] && I[1] == I[2]);
     id.push_back(c);
     std::uint32_t slot = 0;
     for (const auto& bs : tpl.BodySpheres())
@@ -77,10 +78,11 @@ Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& r
         s.r = sphereRadius[k];
         s.arm = arm;
         s.invMass = invMass[c];
-        s.v = contactVelocity[c];
+        s.v = contactVelocity[c] + contactAngularVelocity[c].cross(arm);
         s.w = contactAngularVelocity[c];
         s.material = material[c];
         s.owner = std::uint32_t(c);
+        s.centred = centred[c] != 0;
         if (!reference.empty())
             worst = std::max(worst, (x - reference[k]).squaredNorm());
     }

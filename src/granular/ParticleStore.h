@@ -17,10 +17,11 @@ struct SphereKinematics
     Real r = 0;              ///< radius, m
     Vec3 arm = Vec3::Zero(); ///< centre minus owner's COM, world frame, m
     Real invMass = 0;        ///< owner's 1/mass, 1/kg
-    Vec3 v = Vec3::Zero();   ///< owner's contact velocity (COM), m/s
+    Vec3 v = Vec3::Zero();   ///< contact velocity of the sphere centre, v + w x arm, m/s
     Vec3 w = Vec3::Zero();   ///< owner's contact angular velocity, rad/s
     MaterialId material = 0;
     std::uint32_t owner = 0;
+    bool centred = true; ///< arm is zero (a lone sphere at its clump's COM)
 };
 
 /// Hot per-clump arrays (state and accumulators) apart from cold bookkeeping, and per-sphere arrays.
@@ -51,6 +52,7 @@ struct ParticleStore
     std::vector<std::uint32_t> firstSphere;
     std::vector<std::uint32_t> sphereCount;
     std::vector<std::uint8_t> centred; ///< 1: one sphere at the COM (no rotation needed for it)
+    std::vector<std::uint8_t> simple;  ///< 1: centred and isotropic (the integrator's fast path)
     std::vector<std::uint64_t> id; ///< stable user-visible id
 
     // --- spheres ---

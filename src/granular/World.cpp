@@ -231,8 +231,8 @@ namespace
 // Chunk-local inputs of one model call, plus the arms the engine needs afterwards.
 struct Chunk
 {
-    Real overlap[kChunk], Rs[kChunk], ms[kChunk], roll[kChunk];
-    Vec3 normal[kChunk], vrel[kChunk], armI[kChunk], armJ[kChunk], force[kChunk];
+    Real overlap[kChunk], Rs[kChunk], ms[kChunk], roll[kChunk], leverI[kChunk], leverJ[kChunk];
+    Vec3 normal[kChunk], vrel[kChunk], force[kChunk];
     std::uint32_t pair[kChunk];
 
     void SetFar(std::size_t q)
@@ -285,7 +285,7 @@ template <int kHistory> void GranularWorld::PairForces()
     const std::size_t nmat = mMaterials.Count();
     const Real far = mRange;
     const bool periodic = mSettings.domain.AnyPeriodic();
-    const Domain box = mSettings.domain;
+    const Domain::Image image = mSettings.domain.MakeImage();
 #pragma omp parallel if (chunks > 1)
     {
         Chunk ch;
@@ -305,7 +305,7 @@ template <int kHistory> void GranularWorld::PairForces()
                 const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
                 Vec3 d = A.x - B.x;
                 if (periodic)
-                    d = box.MinImage(d);
+                    d = image(d);
                 const Real reach = A.r + B.r, d2 = d.squaredNorm();
                 if (d2 >= (reach + far) * (reach + far) || d2 == 0)
                 {
@@ -318,12 +318,13 @@ template <int kHistory> void GranularWorld::PairForces()
                 const Real dist = std::sqrt(d2);
                 const Vec3 nrm = d * (1.0 / dist); // one division, not three
                 const Real delta = reach - dist;
-                // Contact point halfway through the overlap; arms from each clump's COM.
-                const Vec3 armI = A.arm - nrm * (A.r - 0.5 * delta);
-                const Vec3 armJ = B.arm + nrm * (B.r - 0.5 * delta);
-                ch.armI[m] = armI;
-                ch.armJ[m] = armJ;
-                ch.vrel[m] = (A.v + A.w.cross(armI)) - (B.v + B.w.cross(armJ));
+                // Contact point halfway through the overlap, at levers li, lj along the normal from
+                // the sphere centres. With sphere-centre velocities, v_rel = v_i - v_j
+                // - (li w_i + lj w_j) x n: one cross product.
+                const Real li = A.r - 0.5 * delta, lj = B.r - 0.5 * delta;
+                ch.leverI[m] = li;
+                ch.leverJ[m] = lj;
+                ch.vrel[m] = (A.v - B.v) - (li * A.w + lj * B.w).cross(nrm);
                 ch.overlap[m] = delta;
                 ch.normal[m] = nrm;
                 ch.Rs[m] = A.r * B.r / reach;
@@ -353,12 +354,25 @@ template <int kHistory> void GranularWorld::PairForces()
                     continue;
                 }
                 const Vec3& f = ch.force[q];
+                const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
+                const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
+                // Torque about each COM: (a - l n) x F on i and (a + l n) x (-F) on j, a the sphere's
+                // offset from its COM (zero for lone spheres).
+                const Vec3 nxf = ch.normal[q].cross(f);
                 r.force = f;
-                r.torqueI = ch.armI[q].cross(f);
-                r.torqueJ = f.cross(ch.armJ[q]);
-                const bool rolls = ch.roll[q] != 0; // mu_r = 0 for most materials: skip the roots
-                r.rollI = rolls ? ch.roll[q] * ch.armI[q].norm() : 0.0;
-                r.rollJ = rolls ? ch.roll[q] * ch.armJ[q].norm() : 0.0;
+                r.torqueI = -ch.leverI[q] * nxf;
+                r.torqueJ = -ch.leverJ[q] * nxf;
+                if (!A.centred)
+                    r.torqueI += A.arm.cross(f);
+                if (!B.centred)
+                    r.torqueJ -= B.arm.cross(f);
+                if (ch.roll[q] == 0) // mu_r = 0 for most materials: skip the roots
+                    r.rollI = r.rollJ = 0;
+                else
+                {
+                    r.rollI = ch.roll[q] * (A.arm - ch.leverI[q] * ch.normal[q]).norm();
+                    r.rollJ = ch.roll[q] * (B.arm + ch.leverJ[q] * ch.normal[q]).norm();
+                }
             }
         }
     }
@@ -389,10 +403,10 @@ void GranularWorld::ComputeWallForces()
                     ch.SetFar(q);
                     continue;
                 }
-                const Vec3 arm = A.arm - g.normal * (A.r - 0.5 * g.overlap);
-                ch.armI[q] = arm;
-                mWallContacts.point[k] = A.x - A.arm + arm;
-                ch.vrel[q] = A.v + A.w.cross(arm) - g.velocity;
+                const Real li = A.r - 0.5 * g.overlap;
+                ch.leverI[q] = li;
+                mWallContacts.point[k] = A.x - li * g.normal;
+                ch.vrel[q] = A.v - (li * A.w).cross(g.normal) - g.velocity;
                 ch.overlap[q] = g.overlap;
                 ch.normal[q] = g.normal;
                 ch.Rs[q] = A.r; // a flat wall has infinite radius: R* = r
@@ -412,9 +426,11 @@ void GranularWorld::ComputeWallForces()
                     r = ContactList::Result();
                     continue;
                 }
+                const SphereKinematics& A = K[KeyFirst(mWallContacts.key[k])];
+                const Vec3 arm = A.arm - ch.leverI[q] * ch.normal[q];
                 r.force = ch.force[q];
-                r.torqueI = ch.armI[q].cross(ch.force[q]);
-                r.rollI = ch.roll[q] != 0 ? ch.roll[q] * ch.armI[q].norm() : 0.0;
+                r.torqueI = arm.cross(ch.force[q]);
+                r.rollI = ch.roll[q] != 0 ? ch.roll[q] * arm.norm() : 0.0;
             }
         }
     }
