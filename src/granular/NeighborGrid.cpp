@@ -63,16 +63,17 @@ void NeighborGrid::BuildPairs(const std::vector<Vec3>& positions, const std::vec
     // Counting sort of spheres into cells; within a cell spheres stay in index order.
     mCellOf.resize(n);
     mCellStart.assign(cellCount + 1, 0);
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t i = 0; i < n; ++i)
     {
         const Vec3 x = domain.Wrap(positions[i]);
         int c[3];
         for (int k = 0; k < 3; ++k)
             c[k] = std::clamp(int((x[k] - origin[k]) / cellSize[k]), 0, dims[k] - 1);
-        const std::uint32_t cell = std::uint32_t((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
-        mCellOf[i] = cell;
-        ++mCellStart[cell + 1];
+        mCellOf[i] = std::uint32_t((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
     }
+    for (std::size_t i = 0; i < n; ++i)
+        ++mCellStart[mCellOf[i] + 1];
     for (std::size_t c = 0; c < cellCount; ++c)
         mCellStart[c + 1] += mCellStart[c];
     mCellSpheres.resize(n);
@@ -84,6 +85,7 @@ void NeighborGrid::BuildPairs(const std::vector<Vec3>& positions, const std::vec
 
     // Each thread scans a contiguous block of spheres and keeps its pairs in (i, j) order; joining
     // the blocks in order gives the same sorted list for any thread count.
+    const Domain::Image image = domain.MakeImage();
     const int threads = omp_get_max_threads();
     mThreadKeys.resize(threads);
     for (auto& v : mThreadKeys)
@@ -128,12 +130,16 @@ void NeighborGrid::BuildPairs(const std::vector<Vec3>& positions, const std::vec
                     for (int c = 0; c < nbCount[0]; ++c)
                     {
                         const std::size_t nc = (std::size_t(nb[2][a]) * dims[1] + nb[1][b]) * dims[0] + nb[0][c];
-                        for (std::uint32_t p = mCellStart[nc]; p < mCellStart[nc + 1]; ++p)
+                        // A cell lists its spheres in index order: walk it from the top and stop at
+                        // the first index <= i, so only partners j > i are ever examined.
+                        for (std::uint32_t p = mCellStart[nc + 1]; p-- > mCellStart[nc];)
                         {
                             const std::uint32_t j = mCellSpheres[p];
-                            if (j <= i || owners[j] == oi)
+                            if (j <= i)
+                                break;
+                            if (owners[j] == oi)
                                 continue;
-                            const Vec3 d = domain.MinImage(positions[j] - xi);
+                            const Vec3 d = image(positions[j] - xi);
                             const Real reach = ri + radii[j];
                             if (d.squaredNorm() < reach * reach)
                                 partners.push_back(j);
