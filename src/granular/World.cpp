@@ -18,6 +18,7 @@ namespace
 constexpr std::size_t kChunk = 256; // contacts per model call
 constexpr Real kFar = -1e300;       // overlap reported for pairs far out of range
 constexpr int kMaxHistory = 8;      // history Reals per contact a model may keep
+constexpr std::size_t kPrefetch = 8; // how far ahead scattered records are prefetched
 } // namespace
 
 GranularWorld::GranularWorld(const WorldSettings& settings) : mSettings(settings)
@@ -301,6 +302,9 @@ template <int kHistory> void GranularWorld::PairForces()
             std::size_t m = 0;
             for (std::size_t k = b; k < e; ++k)
             {
+                // Partner records are scattered: ask for them a few pairs ahead.
+                if (k + kPrefetch < n)
+                    __builtin_prefetch(&K[KeySecond(mPairs.key[k + kPrefetch])]);
                 const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
                 const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
                 Vec3 d = A.x - B.x;
@@ -458,6 +462,8 @@ void GranularWorld::Reduce()
         }
         for (std::uint32_t e = mSideJStart[c]; e < mSideJStart[c + 1]; ++e)
         {
+            if (e + kPrefetch < mSideJEntries.size())
+                __builtin_prefetch(&mPairs.result[mSideJEntries[e + kPrefetch]]);
             const ContactList::Result& r = mPairs.result[mSideJEntries[e]];
             F -= r.force;
             T += r.torqueJ;
