@@ -50,8 +50,7 @@ void SettleBed(GranularWorld& w, const BedSpec& spec, const Vec3& hi)
         w.Step(500);
         const Real ke = w.KineticEnergy() / Real(spec.n);
         Log(LogLevel::Info, "settling: t = ", w.Time(), " s, kinetic energy per clump ", ke, " J");
-        if (w.Time() > 0.2 && ke < 1e-6)
-            break;
+        if (w.Time() > 0.2 && ke < 1e-6) break;
     }
 }
 
@@ -64,10 +63,13 @@ void SaveBed(const GranularWorld& w, const std::string& path)
     out.write(reinterpret_cast<const char*>(&n), sizeof n);
     for (std::size_t c = 0; c < n; ++c)
     {
-        const Real rec[14] = {P.position[c].x(), P.position[c].y(), P.position[c].z(), P.orientation[c].w(),
-                              P.orientation[c].x(), P.orientation[c].y(), P.orientation[c].z(), P.velocity[c].x(),
-                              P.velocity[c].y(), P.velocity[c].z(), P.angularVelocity[c].x(),
-                              P.angularVelocity[c].y(), P.angularVelocity[c].z(), P.scale[c]};
+        const Real rec[14] = {P.position[c].x(),        P.position[c].y(),
+                              P.position[c].z(),        P.orientation[c].w(),
+                              P.orientation[c].x(),     P.orientation[c].y(),
+                              P.orientation[c].z(),     P.velocity[c].x(),
+                              P.velocity[c].y(),        P.velocity[c].z(),
+                              P.angularVelocity[c].x(), P.angularVelocity[c].y(),
+                              P.angularVelocity[c].z(), P.scale[c]};
         out.write(reinterpret_cast<const char*>(rec), sizeof rec);
     }
     Require(bool(out), "error writing bed file '", path, "'");

@@ -62,7 +62,8 @@ int Run(const std::map<std::string, std::string>& a)
     std::printf("grit n=%zu spheres_per_clump=%d threads=%d steps=%zu seconds=%.3f particle_steps_per_s=%.4e "
                 "contacts_per_particle=%.2f listed_pairs_per_particle=%.2f rebuilds=%zu peak_rss_mb=%.1f\n",
                 spec.n, spec.spheres, GetThreadCount(), steps, sec, double(spec.n) * steps / sec, contacts,
-                double(w->PairContacts().Size()) / double(spec.n), w->RebuildCount() - r0, ru.ru_maxrss / 1024.0);
+                double(w->PairContacts().Size()) / double(spec.n), w->RebuildCount() - r0,
+                ru.ru_maxrss / 1024.0);
     return 0;
 }
 
@@ -86,12 +87,14 @@ int Lammps(const std::map<std::string, std::string>& a)
     for (std::size_t c = 0; c < P.ClumpCount(); ++c)
     {
         const Vec3 x = dom.Wrap(P.position[c]);
-        out << c + 1 << " 1 " << 2 * P.sphereRadius[c] << " 3300 " << x.x() << " " << x.y() << " " << x.z() << "\n";
+        out << c + 1 << " 1 " << 2 * P.sphereRadius[c] << " 3300 " << x.x() << " " << x.y() << " " << x.z()
+            << "\n";
     }
     out << "\nVelocities\n\n";
     for (std::size_t c = 0; c < P.ClumpCount(); ++c)
-        out << c + 1 << " " << P.velocity[c].x() << " " << P.velocity[c].y() << " " << P.velocity[c].z() << " "
-            << P.angularVelocity[c].x() << " " << P.angularVelocity[c].y() << " " << P.angularVelocity[c].z() << "\n";
+        out << c + 1 << " " << P.velocity[c].x() << " " << P.velocity[c].y() << " " << P.velocity[c].z()
+            << " " << P.angularVelocity[c].x() << " " << P.angularVelocity[c].y() << " "
+            << P.angularVelocity[c].z() << "\n";
     return 0;
 }
 } // namespace
@@ -113,10 +116,8 @@ int main(int argc, char** argv)
             SaveBed(*w, a.at("out"));
             return 0;
         }
-        if (cmd == "run")
-            return Run(a);
-        if (cmd == "lammps")
-            return Lammps(a);
+        if (cmd == "run") return Run(a);
+        if (cmd == "lammps") return Lammps(a);
         Fail("grit_bench: unknown command '", cmd, "'");
     }
     catch (const std::exception& e)

@@ -47,8 +47,7 @@ void HertzMindlinModel::Compute(const ContactBatch& b) const
         // Normal: Hertz (Eq. 1, F = 4/3 E* a delta) plus viscoelastic damping (Eqs. 4-7).
         const Real vn = n.dot(v);
         Real Fn = 4.0 / 3.0 * c.Estar * a * delta - c.dampN * am * vn;
-        if (clip && Fn < 0)
-            Fn = 0;
+        if (clip && Fn < 0) Fn = 0;
         // Tangential: Mindlin spring with history (Eqs. 8-9), damping (Eq. 10), Coulomb limit.
         const Vec3 vt = v - vn * n;
         const Real St = parts::TangentialStiffness(c.Gstar, a);

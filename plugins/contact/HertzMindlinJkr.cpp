@@ -18,8 +18,7 @@ std::vector<std::string> HertzMindlinJkrModel::MaterialKeys() const
 
 Real HertzMindlinJkrModel::InteractionRange(const PairCoeffs& c, Real Rstar) const
 {
-    if (c.gamma <= 0)
-        return 0.0;
+    if (c.gamma <= 0) return 0.0;
     return -parts::Jkr(c.gamma, c.Estar, Rstar).deltaCrit;
 }
 

@@ -33,7 +33,8 @@ int Settle(int argc, char** argv)
     for (int a = 2; a < argc; ++a)
     {
         const std::string k = argv[a];
-        auto value = [&]() -> std::string {
+        auto value = [&]() -> std::string
+        {
             Require(a + 1 < argc, "grit settle: option ", k, " needs a value");
             return argv[++a];
         };
@@ -72,12 +73,14 @@ int Settle(int argc, char** argv)
     fill.scale = {0.1, 0.8, 1.2};
     const std::size_t placed = FillLattice(world, fill);
     const auto registry = MakeBuiltinRegistry();
-    world.SetContactModel(registry.Create(FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin", {}));
+    world.SetContactModel(
+        registry.Create(FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin", {}));
     world.SetTimeStepFraction(0.2);
     const std::size_t steps = std::size_t(duration / world.TimeStep());
     std::printf("grit settle: %zu clumps of %d spheres, GEMM %s, dt = %.3e s (20 %% of Rayleigh %.3e s), "
                 "%zu steps, %d threads\n",
-                placed, spheres, material.c_str(), world.TimeStep(), world.RayleighTimeStep(), steps, threads);
+                placed, spheres, material.c_str(), world.TimeStep(), world.RayleighTimeStep(), steps,
+                threads);
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t report = std::max<std::size_t>(1, steps / 10);
     for (std::size_t s = 0; s < steps; s += report)
@@ -93,10 +96,11 @@ int Settle(int argc, char** argv)
         solid += P.mass[c] / 3300.0;
     for (std::size_t s = 0; s < P.SphereCount(); ++s)
         top = std::max(top, P.spherePosition[s].z() + P.sphereRadius[s]);
-    std::printf("settled: bed top %.4f m, bulk density %.0f kg/m^3 (solid volume / box volume below the top),\n"
-                "         %zu neighbour rebuilds, %.2f s wall time, %.3e particle-steps/s, state hash %016llx\n",
-                top, 3300.0 * solid / (0.3 * 0.2 * top), world.RebuildCount(), wall, double(placed) * steps / wall,
-                static_cast<unsigned long long>(world.StateHash()));
+    std::printf(
+        "settled: bed top %.4f m, bulk density %.0f kg/m^3 (solid volume / box volume below the top),\n"
+        "         %zu neighbour rebuilds, %.2f s wall time, %.3e particle-steps/s, state hash %016llx\n",
+        top, 3300.0 * solid / (0.3 * 0.2 * top), world.RebuildCount(), wall, double(placed) * steps / wall,
+        static_cast<unsigned long long>(world.StateHash()));
     return 0;
 }
 
@@ -111,8 +115,7 @@ int main(int argc, char** argv)
             Usage();
             return argc < 2 ? 2 : 0;
         }
-        if (!std::strcmp(argv[1], "settle"))
-            return Settle(argc, argv);
+        if (!std::strcmp(argv[1], "settle")) return Settle(argc, argv);
         std::fprintf(stderr, "grit: unknown command '%s' (see grit --help)\n", argv[1]);
         return 2;
     }

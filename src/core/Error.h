@@ -27,8 +27,7 @@ template <typename... Parts> [[noreturn]] void Fail(const Parts&... parts)
 /// Throws a GritError built from `parts` unless `condition` holds.
 template <typename... Parts> void Require(bool condition, const Parts&... parts)
 {
-    if (!condition)
-        Fail(parts...);
+    if (!condition) Fail(parts...);
 }
 
 } // namespace grit

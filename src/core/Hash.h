@@ -18,8 +18,7 @@ public:
     /// Adds the raw bytes of every element of a vector of trivially copyable values.
     template <typename T> void AddVector(const std::vector<T>& values)
     {
-        if (!values.empty())
-            Add(values.data(), values.size() * sizeof(T));
+        if (!values.empty()) Add(values.data(), values.size() * sizeof(T));
     }
     /// Current hash value.
     std::uint64_t Value() const { return mState; }

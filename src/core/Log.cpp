@@ -30,9 +30,15 @@ const char* LevelName(LogLevel level)
 }
 } // namespace
 
-void SetLogLevel(LogLevel level) { gLevel.store(static_cast<int>(level)); }
+void SetLogLevel(LogLevel level)
+{
+    gLevel.store(static_cast<int>(level));
+}
 
-LogLevel GetLogLevel() { return static_cast<LogLevel>(gLevel.load()); }
+LogLevel GetLogLevel()
+{
+    return static_cast<LogLevel>(gLevel.load());
+}
 
 void LogMessage(LogLevel level, const std::string& message)
 {

@@ -25,8 +25,7 @@ void LogMessage(LogLevel level, const std::string& message);
 
 template <typename... Parts> void Log(LogLevel level, const Parts&... parts)
 {
-    if (level < GetLogLevel())
-        return;
+    if (level < GetLogLevel()) return;
     std::ostringstream s;
     (s << ... << parts);
     LogMessage(level, s.str());

@@ -15,7 +15,10 @@ void SetThreadCount(int n)
     omp_set_num_threads(n);
 }
 
-int GetThreadCount() { return omp_get_max_threads(); }
+int GetThreadCount()
+{
+    return omp_get_max_threads();
+}
 
 Real DeterministicSum(std::size_t n, const std::function<Real(std::size_t)>& f)
 {

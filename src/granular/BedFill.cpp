@@ -10,14 +10,12 @@ namespace grit
 
 Real ScaleDistribution::Sample(Random& rng) const
 {
-    if (sigma <= 0)
-        return std::clamp(1.0, minScale, maxScale);
+    if (sigma <= 0) return std::clamp(1.0, minScale, maxScale);
     // Rejection keeps the normal shape inside the range (a truncated normal, not a clamped one).
     for (int tries = 0; tries < 1000; ++tries)
     {
         const Real s = 1.0 + sigma * rng.Normal();
-        if (s >= minScale && s <= maxScale)
-            return s;
+        if (s >= minScale && s <= maxScale) return s;
     }
     return 1.0;
 }

@@ -23,9 +23,9 @@ struct LatticeFill
     TemplateId templateId = 0;
     MaterialId material = 0;
     ScaleDistribution scale;
-    Real jitter = 0.05;      ///< random offset as a fraction of the lattice spacing
-    Real velocity = 0;       ///< random initial speed magnitude, m/s
-    std::uint64_t seed = 1;  ///< random seed
+    Real jitter = 0.05;     ///< random offset as a fraction of the lattice spacing
+    Real velocity = 0;      ///< random initial speed magnitude, m/s
+    std::uint64_t seed = 1; ///< random seed
 };
 
 /// Places up to `fill.count` clumps with random orientations and scales on a cubic lattice of

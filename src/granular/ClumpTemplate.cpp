@@ -47,7 +47,8 @@ MassProperties ComputeMassProperties(const std::vector<TemplateSphere>& spheres,
             intervals.clear();
             for (const auto& s : spheres)
             {
-                const Real d2 = (y - s.center.y()) * (y - s.center.y()) + (z - s.center.z()) * (z - s.center.z());
+                const Real d2 =
+                    (y - s.center.y()) * (y - s.center.y()) + (z - s.center.z()) * (z - s.center.z());
                 const Real h2 = s.radius * s.radius - d2;
                 if (h2 > 0)
                 {
@@ -55,13 +56,14 @@ MassProperties ComputeMassProperties(const std::vector<TemplateSphere>& spheres,
                     intervals.emplace_back(s.center.x() - h, s.center.x() + h);
                 }
             }
-            if (intervals.empty())
-                continue;
+            if (intervals.empty()) continue;
             std::sort(intervals.begin(), intervals.end());
             // Merge overlapping chords so the overlap of spheres is counted once.
             Real a = intervals[0].first, b = intervals[0].second;
-            auto flush = [&](Real x0, Real x1) {
-                const Real l0 = x1 - x0, l1 = 0.5 * (x1 * x1 - x0 * x0), l2 = (x1 * x1 * x1 - x0 * x0 * x0) / 3.0;
+            auto flush = [&](Real x0, Real x1)
+            {
+                const Real l0 = x1 - x0, l1 = 0.5 * (x1 * x1 - x0 * x0),
+                           l2 = (x1 * x1 * x1 - x0 * x0 * x0) / 3.0;
                 const Real w = hy * hz;
                 m0 += w * l0;
                 m1 += w * Vec3(l1, y * l0, z * l0);
@@ -97,8 +99,7 @@ MassProperties ComputeMassProperties(const std::vector<TemplateSphere>& spheres,
     Eigen::SelfAdjointEigenSolver<Mat3> eig(mp.inertiaAtCom);
     mp.principalMoments = eig.eigenvalues();
     mp.principalAxes = eig.eigenvectors();
-    if (mp.principalAxes.determinant() < 0)
-        mp.principalAxes.col(2) *= -1.0;
+    if (mp.principalAxes.determinant() < 0) mp.principalAxes.col(2) *= -1.0;
     return mp;
 }
 
@@ -135,7 +136,10 @@ Real ClumpTemplate::MinSphereRadius() const
     return r;
 }
 
-Real ClumpTemplate::EquivalentRadius() const { return std::cbrt(3.0 * mMass.volume / (4.0 * kPi)); }
+Real ClumpTemplate::EquivalentRadius() const
+{
+    return std::cbrt(3.0 * mMass.volume / (4.0 * kPi));
+}
 
 ClumpTemplate MakeSphereChainTemplate(const std::string& name, int count, Real radius, Real overlapFraction)
 {

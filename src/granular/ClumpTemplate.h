@@ -19,10 +19,10 @@ struct TemplateSphere
 /// Mass properties of a template at unit density and unit scale.
 struct MassProperties
 {
-    Real volume = 0;                    ///< m^3 (union of the spheres, overlaps counted once)
-    Vec3 centerOfMass = Vec3::Zero();   ///< m, in the template frame
-    Mat3 inertiaAtCom = Mat3::Zero();   ///< m^5 (inertia per unit density) about the COM, template axes
-    Vec3 principalMoments = Vec3::Zero(); ///< m^5, eigenvalues of inertiaAtCom, ascending
+    Real volume = 0;                       ///< m^3 (union of the spheres, overlaps counted once)
+    Vec3 centerOfMass = Vec3::Zero();      ///< m, in the template frame
+    Mat3 inertiaAtCom = Mat3::Zero();      ///< m^5 (inertia per unit density) about the COM, template axes
+    Vec3 principalMoments = Vec3::Zero();  ///< m^5, eigenvalues of inertiaAtCom, ascending
     Mat3 principalAxes = Mat3::Identity(); ///< columns: principal axes in the template frame (det +1)
 };
 

@@ -19,17 +19,17 @@ struct ContactBatch
     std::size_t count = 0;
     Real dt = 0; ///< time step, s
     // --- inputs ---
-    const Real* overlap = nullptr;       ///< delta_n, m: > 0 overlapping, < 0 a gap
-    const Vec3* normal = nullptr;        ///< unit normal from j towards i
+    const Real* overlap = nullptr;          ///< delta_n, m: > 0 overlapping, < 0 a gap
+    const Vec3* normal = nullptr;           ///< unit normal from j towards i
     const Vec3* relativeVelocity = nullptr; ///< velocity of i minus velocity of j at the contact point, m/s
-    const Real* Rstar = nullptr;         ///< equivalent radius (Eq. 2), m
-    const Real* mstar = nullptr;         ///< equivalent mass (Eq. 5), kg
-    const std::uint32_t* pair = nullptr; ///< material pair index (MaterialTable::PairIndex)
-    const PairCoeffs* pairs = nullptr;   ///< all pair coefficients, indexed by `pair`
-    Real* history = nullptr;             ///< HistorySize() values per contact, contiguous
+    const Real* Rstar = nullptr;            ///< equivalent radius (Eq. 2), m
+    const Real* mstar = nullptr;            ///< equivalent mass (Eq. 5), kg
+    const std::uint32_t* pair = nullptr;    ///< material pair index (MaterialTable::PairIndex)
+    const PairCoeffs* pairs = nullptr;      ///< all pair coefficients, indexed by `pair`
+    Real* history = nullptr;                ///< HistorySize() values per contact, contiguous
     // --- outputs ---
-    Vec3* force = nullptr;         ///< total contact force on i, N (j receives -force)
-    Real* rollingLoad = nullptr;   ///< mu_r * F_load, N: the rolling torque of Eq. 11 per metre of arm
+    Vec3* force = nullptr;            ///< total contact force on i, N (j receives -force)
+    Real* rollingLoad = nullptr;      ///< mu_r * F_load, N: the rolling torque of Eq. 11 per metre of arm
     std::uint8_t* touching = nullptr; ///< 1 if the contact carries force this step, else 0
 };
 

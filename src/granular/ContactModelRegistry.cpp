@@ -17,8 +17,7 @@ void ContactModelRegistry::Register(const std::string& name, const std::string& 
 bool ContactModelRegistry::Has(const std::string& name) const
 {
     for (const auto& e : mEntries)
-        if (e.name == name)
-            return true;
+        if (e.name == name) return true;
     return false;
 }
 
@@ -34,8 +33,7 @@ std::unique_ptr<ContactModel> ContactModelRegistry::Create(const std::string& na
                                                            const PluginSettings& settings) const
 {
     for (const auto& e : mEntries)
-        if (e.name == name)
-            return e.factory(settings);
+        if (e.name == name) return e.factory(settings);
     std::string known;
     for (const auto& e : mEntries)
         known += (known.empty() ? "" : ", ") + e.name;
@@ -50,8 +48,8 @@ void ContactModelRegistry::LoadLibrary(const std::string& path)
     auto entry = reinterpret_cast<Entry>(dlsym(handle, "grit_register_plugins"));
     Require(entry != nullptr, "plugin library '", path, "': no extern \"C\" symbol grit_register_plugins");
     const int rc = entry(kPluginAbiVersion, this);
-    Require(rc == 0, "plugin library '", path, "': refused ABI version ", kPluginAbiVersion, " (returned ", rc,
-            ")");
+    Require(rc == 0, "plugin library '", path, "': refused ABI version ", kPluginAbiVersion, " (returned ",
+            rc, ")");
     // The handle stays open: the registered factories live in the library.
 }
 

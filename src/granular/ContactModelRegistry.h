@@ -28,8 +28,8 @@ public:
     std::unique_ptr<ContactModel> Create(const std::string& name, const PluginSettings& settings) const;
     bool Has(const std::string& name) const;
     std::vector<std::string> Names() const;
-    /// Loads a shared library exporting `extern "C" int grit_register_plugins(int abi, grit::ContactModelRegistry*)`
-    /// which must return 0 after checking `abi == kPluginAbiVersion`.
+    /// Loads a shared library exporting `extern "C" int grit_register_plugins(int abi,
+    /// grit::ContactModelRegistry*)` which must return 0 after checking `abi == kPluginAbiVersion`.
     void LoadLibrary(const std::string& path);
 
 private:

@@ -13,16 +13,28 @@ namespace grit::parts
 constexpr Real kSqrt5over6 = 0.91287092917527685576; // sqrt(5/6), Eqs. 4 and 10
 
 /// Hertz normal force, Eq. 1: F = 4/3 E* sqrt(R*) delta^(3/2) (N); delta > 0 (m).
-inline Real HertzForce(Real Estar, Real Rstar, Real delta) { return 4.0 / 3.0 * Estar * std::sqrt(Rstar * delta) * delta; }
+inline Real HertzForce(Real Estar, Real Rstar, Real delta)
+{
+    return 4.0 / 3.0 * Estar * std::sqrt(Rstar * delta) * delta;
+}
 
 /// Hertz contact radius a = sqrt(R* delta), m.
-inline Real HertzContactRadius(Real Rstar, Real delta) { return std::sqrt(Rstar * delta); }
+inline Real HertzContactRadius(Real Rstar, Real delta)
+{
+    return std::sqrt(Rstar * delta);
+}
 
 /// Normal stiffness Eq. 7 written with the contact radius: S_n = 2 E* a (N/m).
-inline Real NormalStiffness(Real Estar, Real a) { return 2.0 * Estar * a; }
+inline Real NormalStiffness(Real Estar, Real a)
+{
+    return 2.0 * Estar * a;
+}
 
 /// Tangential stiffness Eq. 9 written with the contact radius: S_t = 8 G* a (N/m).
-inline Real TangentialStiffness(Real Gstar, Real a) { return 8.0 * Gstar * a; }
+inline Real TangentialStiffness(Real Gstar, Real a)
+{
+    return 8.0 * Gstar * a;
+}
 
 /// Viscoelastic damping coefficient of Eqs. 4 and 10: c = 2 sqrt(5/6) beta sqrt(S m*) (N s/m);
 /// the damping force is -c v_rel.
@@ -44,8 +56,7 @@ inline Vec3 MindlinTangential(Vec3& xi, const Vec3& n, const Vec3& vt, Real dt, 
     {
         xi -= n * n.dot(xi);
         const Real after = xi.squaredNorm();
-        if (after > 0)
-            xi *= std::sqrt(before / after);
+        if (after > 0) xi *= std::sqrt(before / after);
     }
     xi += vt * dt;
     const Vec3 damp = -ct * vt;
@@ -63,13 +74,16 @@ inline Vec3 MindlinTangential(Vec3& xi, const Vec3& n, const Vec3& vt, Real dt, 
 /// Rolling friction of Eq. 11 (EDEM "standard"): the torque magnitude is mu_r F_load d, with d the
 /// arm of the contact point; this returns mu_r F_load (N), the engine multiplies by d and applies it
 /// against the particle's own angular velocity without reversing it.
-inline Real RollingLoad(Real mur, Real load) { return mur * std::max(load, 0.0); }
+inline Real RollingLoad(Real mur, Real load)
+{
+    return mur * std::max(load, 0.0);
+}
 
 /// JKR (Eqs. 12-13) quantities of one pair, in the paper's gamma convention.
 struct Jkr
 {
-    Real c = 0;      ///< sqrt(pi gamma / E*), m^(1/2)
-    Real aCrit = 0;  ///< contact radius where d(delta)/da = 0 (end of the branch), m
+    Real c = 0;         ///< sqrt(pi gamma / E*), m^(1/2)
+    Real aCrit = 0;     ///< contact radius where d(delta)/da = 0 (end of the branch), m
     Real deltaCrit = 0; ///< separation where the contact breaks (<= 0), m
 
     Jkr(Real gamma, Real Estar, Real Rstar)
@@ -92,12 +106,10 @@ struct Jkr
             const Real s3 = s * s * s;
             const Real f = s3 * s / Rstar - 2.0 * c * s - delta;
             const Real fp = 4.0 * s3 / Rstar - 2.0 * c;
-            if (fp <= 0)
-                break;
+            if (fp <= 0) break;
             const Real step = f / fp;
             s -= step;
-            if (std::abs(step) <= 1e-15 * s)
-                break;
+            if (std::abs(step) <= 1e-15 * s) break;
         }
         const Real sMin = std::sqrt(aCrit);
         return s < sMin ? aCrit : s * s;
@@ -106,11 +118,15 @@ struct Jkr
     /// JKR normal force, Eq. 12 (N, positive repulsive): -4 sqrt(pi gamma E*) a^(3/2) + 4 E* a^3 / (3 R*).
     static Real Force(Real a, Real gamma, Real Estar, Real Rstar)
     {
-        return -4.0 * std::sqrt(kPi * gamma * Estar) * a * std::sqrt(a) + 4.0 * Estar * a * a * a / (3.0 * Rstar);
+        return -4.0 * std::sqrt(kPi * gamma * Estar) * a * std::sqrt(a) +
+               4.0 * Estar * a * a * a / (3.0 * Rstar);
     }
 
     /// Repulsive part of Eq. 12, 4 E* a^3 / (3 R*) (N); the friction limit uses it.
-    static Real RepulsivePart(Real a, Real Estar, Real Rstar) { return 4.0 * Estar * a * a * a / (3.0 * Rstar); }
+    static Real RepulsivePart(Real a, Real Estar, Real Rstar)
+    {
+        return 4.0 * Estar * a * a * a / (3.0 * Rstar);
+    }
 };
 
 } // namespace grit::parts

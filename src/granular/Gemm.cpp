@@ -28,8 +28,7 @@ const GemmMaterial& FindGemm(const std::string& name)
     std::string known;
     for (const auto& m : GemmMaterials())
     {
-        if (m.name == name)
-            return m;
+        if (m.name == name) return m;
         known += (known.empty() ? "" : ", ") + m.name;
     }
     Fail("unknown GEMM material '", name, "'; expected one of ", known);

@@ -32,18 +32,19 @@ void SubFlow(int k, Real h, const Vec3& I, Quat& q, Vec3& pi)
     q = q * AxisRotation(k, theta);
 }
 
-bool Isotropic(const Vec3& I) { return I[0] == I[1] && I[1] == I[2]; }
+bool Isotropic(const Vec3& I)
+{
+    return I[0] == I[1] && I[1] == I[2];
+}
 
 // Rolling friction on an isotropic body: L is parallel to omega, so the limiter of KickedMomentum
 // reduces |L| by at most the impulse `rollImpulse` (N m s) and never below zero.
 inline Vec3 SphereKick(const Vec3& L, Real rollImpulse, Real invI)
 {
     (void)invI;
-    if (rollImpulse <= 0)
-        return L;
+    if (rollImpulse <= 0) return L;
     const Real l = L.norm();
-    if (l == 0)
-        return L;
+    if (l == 0) return L;
     return L * (std::max(l - rollImpulse, 0.0) / l);
 }
 
@@ -51,8 +52,7 @@ inline Vec3 SphereKick(const Vec3& L, Real rollImpulse, Real invI)
 inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt)
 {
     const Real w2 = w.squaredNorm();
-    if (w2 == 0)
-        return q0;
+    if (w2 == 0) return q0;
     // q <- (cos(angle/2), sin(angle/2) axis) q. DEM steps turn by tiny angles, where the series
     // below equals sin and cos to round-off and costs far less than calling them.
     const Real wn = std::sqrt(w2), x = 0.5 * wn * dt, x2 = x * x;
@@ -109,8 +109,7 @@ inline Real BeginStepSphere(ParticleStore& p, std::size_t c, const Vec3& gravity
 
 Vec3 AngularVelocity(const ParticleStore& p, std::size_t c, const Vec3& L, const Quat& q)
 {
-    if (Isotropic(p.inertia[c]))
-        return L * p.invInertia[c][0];
+    if (Isotropic(p.inertia[c])) return L * p.invInertia[c][0];
     return q * p.invInertia[c].cwiseProduct(q.conjugate() * L);
 }
 
@@ -137,8 +136,7 @@ Vec3 KickedMomentum(const ParticleStore& p, std::size_t c, const Vec3& L0, Real 
 
 Quat FreeRotation(const Quat& q0, const Vec3& L, const Vec3& I, Real dt)
 {
-    if (Isotropic(I))
-        return RotateIsotropic(q0, L * (1.0 / I[0]), dt); // omega = L / I is constant
+    if (Isotropic(I)) return RotateIsotropic(q0, L * (1.0 / I[0]), dt); // omega = L / I is constant
     Quat q = q0;
     Vec3 pi = q.conjugate() * L;
     SubFlow(0, 0.5 * dt, I, q, pi);
@@ -189,7 +187,8 @@ void EndStep(ParticleStore& p, const Vec3& gravity, Real h)
             // Lone isotropic sphere: the same kick with omega = L / I.
             p.velocity[c] += h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
             const Real invI = p.invInertia[c][0];
-            p.angularMomentum[c] = SphereKick(p.angularMomentum[c] + h * p.torque[c], h * p.rollingMoment[c], invI);
+            p.angularMomentum[c] =
+                SphereKick(p.angularMomentum[c] + h * p.torque[c], h * p.rollingMoment[c], invI);
             p.angularVelocity[c] = p.angularMomentum[c] * invI;
             continue;
         }

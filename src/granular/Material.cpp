@@ -65,10 +65,10 @@ void MaterialTable::SetPair(MaterialId a, MaterialId b, const PairProps& p)
     Require(!(A.rigid && B.rigid), who, ": both materials are rigid; one side must deform");
 
     // Eq. 3 and Mindlin's shear counterpart; a rigid side contributes nothing.
-    auto invE = [](const MaterialProps& m) {
-        return m.rigid ? 0.0 : (1.0 - m.poissonRatio * m.poissonRatio) / m.youngsModulus;
-    };
-    auto invG = [](const MaterialProps& m) { return m.rigid ? 0.0 : (2.0 - m.poissonRatio) / m.ShearModulus(); };
+    auto invE = [](const MaterialProps& m)
+    { return m.rigid ? 0.0 : (1.0 - m.poissonRatio * m.poissonRatio) / m.youngsModulus; };
+    auto invG = [](const MaterialProps& m)
+    { return m.rigid ? 0.0 : (2.0 - m.poissonRatio) / m.ShearModulus(); };
     PairCoeffs c;
     c.Estar = 1.0 / (invE(A) + invE(B));
     c.Gstar = 1.0 / (invG(A) + invG(B));
@@ -89,8 +89,7 @@ void MaterialTable::SetPair(MaterialId a, MaterialId b, const PairProps& p)
 MaterialId MaterialTable::Find(const std::string& name) const
 {
     for (std::size_t k = 0; k < mMaterials.size(); ++k)
-        if (mMaterials[k].name == name)
-            return static_cast<MaterialId>(k);
+        if (mMaterials[k].name == name) return static_cast<MaterialId>(k);
     Fail("unknown material '", name, "'");
 }
 
@@ -101,8 +100,8 @@ bool MaterialTable::HasPair(MaterialId a, MaterialId b) const
 
 const PairCoeffs& MaterialTable::Pair(MaterialId a, MaterialId b) const
 {
-    Require(HasPair(a, b), "no interaction defined for material pair ('", a < Count() ? mMaterials[a].name : "?",
-            "', '", b < Count() ? mMaterials[b].name : "?", "')");
+    Require(HasPair(a, b), "no interaction defined for material pair ('",
+            a < Count() ? mMaterials[a].name : "?", "', '", b < Count() ? mMaterials[b].name : "?", "')");
     return mPairs[a * Count() + b];
 }
 

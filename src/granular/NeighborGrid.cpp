@@ -1,5 +1,5 @@
-#include "core/Parallel.h"
 #include "granular/NeighborGrid.h"
+#include "core/Parallel.h"
 
 #include <algorithm>
 #include <array>
@@ -51,8 +51,7 @@ void NeighborGrid::BuildPairs(const std::vector<Vec3>& positions, const std::vec
             cells *= std::size_t(dims[k]);
         }
         // Keep memory O(N) when a few particles fly far away: coarser cells instead of a huge grid.
-        if (cells <= 4 * n + 64)
-            break;
+        if (cells <= 4 * n + 64) break;
         h *= 1.5;
     }
     Vec3 cellSize;
@@ -100,7 +99,8 @@ void NeighborGrid::BuildPairs(const std::vector<Vec3>& positions, const std::vec
         for (std::size_t i = begin; i < end; ++i)
         {
             const std::uint32_t cell = mCellOf[i];
-            const int cx = int(cell % dims[0]), cy = int((cell / dims[0]) % dims[1]), cz = int(cell / (dims[0] * dims[1]));
+            const int cx = int(cell % dims[0]), cy = int((cell / dims[0]) % dims[1]),
+                      cz = int(cell / (dims[0] * dims[1]));
             // Distinct neighbour cells per axis (periodic wrap; a short axis has fewer than three).
             int nb[3][3] = {}, nbCount[3] = {};
             const int cc[3] = {cx, cy, cz};
@@ -117,8 +117,7 @@ void NeighborGrid::BuildPairs(const std::vector<Vec3>& positions, const std::vec
                     bool seen = false;
                     for (int q = 0; q < nbCount[k]; ++q)
                         seen |= nb[k][q] == v;
-                    if (!seen)
-                        nb[k][nbCount[k]++] = v;
+                    if (!seen) nb[k][nbCount[k]++] = v;
                 }
             }
             partners.clear();
@@ -129,20 +128,18 @@ void NeighborGrid::BuildPairs(const std::vector<Vec3>& positions, const std::vec
                 for (int b = 0; b < nbCount[1]; ++b)
                     for (int c = 0; c < nbCount[0]; ++c)
                     {
-                        const std::size_t nc = (std::size_t(nb[2][a]) * dims[1] + nb[1][b]) * dims[0] + nb[0][c];
+                        const std::size_t nc =
+                            (std::size_t(nb[2][a]) * dims[1] + nb[1][b]) * dims[0] + nb[0][c];
                         // A cell lists its spheres in index order: walk it from the top and stop at
                         // the first index <= i, so only partners j > i are ever examined.
                         for (std::uint32_t p = mCellStart[nc + 1]; p-- > mCellStart[nc];)
                         {
                             const std::uint32_t j = mCellSpheres[p];
-                            if (j <= i)
-                                break;
-                            if (owners[j] == oi)
-                                continue;
+                            if (j <= i) break;
+                            if (owners[j] == oi) continue;
                             const Vec3 d = image(positions[j] - xi);
                             const Real reach = ri + radii[j];
-                            if (d.squaredNorm() < reach * reach)
-                                partners.push_back(j);
+                            if (d.squaredNorm() < reach * reach) partners.push_back(j);
                         }
                     }
             std::sort(partners.begin(), partners.end());

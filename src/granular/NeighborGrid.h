@@ -26,15 +26,24 @@ public:
     std::size_t CellCount() const { return mCellStart.empty() ? 0 : mCellStart.size() - 1; }
 
 private:
-    std::vector<std::uint32_t> mCellOf;     // cell of each sphere
-    std::vector<std::uint32_t> mCellStart;  // CSR offsets into mCellSpheres
+    std::vector<std::uint32_t> mCellOf;    // cell of each sphere
+    std::vector<std::uint32_t> mCellStart; // CSR offsets into mCellSpheres
     std::vector<std::uint32_t> mCellSpheres;
     std::vector<std::vector<std::uint64_t>> mThreadKeys;
 };
 
 /// Key of an ordered pair (a < b of the caller's choosing).
-inline std::uint64_t PairKey(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
-inline std::uint32_t KeyFirst(std::uint64_t k) { return std::uint32_t(k >> 32); }
-inline std::uint32_t KeySecond(std::uint64_t k) { return std::uint32_t(k & 0xffffffffu); }
+inline std::uint64_t PairKey(std::uint32_t a, std::uint32_t b)
+{
+    return (std::uint64_t(a) << 32) | b;
+}
+inline std::uint32_t KeyFirst(std::uint64_t k)
+{
+    return std::uint32_t(k >> 32);
+}
+inline std::uint32_t KeySecond(std::uint64_t k)
+{
+    return std::uint32_t(k & 0xffffffffu);
+}
 
 } // namespace grit

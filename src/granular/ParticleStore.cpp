@@ -1,5 +1,5 @@
-#include "core/Parallel.h"
 #include "granular/ParticleStore.h"
+#include "core/Parallel.h"
 
 #include "core/Error.h"
 
@@ -83,8 +83,7 @@ Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& r
         s.material = material[c];
         s.owner = std::uint32_t(c);
         s.centred = centred[c] != 0;
-        if (!reference.empty())
-            worst = std::max(worst, (x - reference[k]).squaredNorm());
+        if (!reference.empty()) worst = std::max(worst, (x - reference[k]).squaredNorm());
     }
     return worst;
 }

@@ -30,37 +30,37 @@ struct SphereKinematics
 struct ParticleStore
 {
     // --- hot clump state ---
-    std::vector<Vec3> position;        ///< COM position, m
-    std::vector<Quat> orientation;     ///< body -> world rotation
-    std::vector<Vec3> velocity;        ///< COM velocity, m/s
-    std::vector<Vec3> angularMomentum; ///< about the COM, world frame, kg m^2/s
-    std::vector<Vec3> angularVelocity; ///< world frame, rad/s (derived from angularMomentum)
+    std::vector<Vec3> position;               ///< COM position, m
+    std::vector<Quat> orientation;            ///< body -> world rotation
+    std::vector<Vec3> velocity;               ///< COM velocity, m/s
+    std::vector<Vec3> angularMomentum;        ///< about the COM, world frame, kg m^2/s
+    std::vector<Vec3> angularVelocity;        ///< world frame, rad/s (derived from angularMomentum)
     std::vector<Vec3> contactVelocity;        ///< velocity the contact laws see (predicted to step end), m/s
     std::vector<Vec3> contactAngularVelocity; ///< angular velocity the contact laws see, rad/s
-    std::vector<Vec3> force;           ///< total contact force, N (gravity added in the integrator)
-    std::vector<Vec3> torque;          ///< contact torque about the COM, N m (without rolling friction)
-    std::vector<Real> rollingMoment;   ///< sum of |rolling-friction torque| magnitudes, N m (Eq. 11)
-    std::vector<Vec3> externalForce;   ///< user-applied constant force, N (zero unless set)
-    std::vector<Real> invMass;         ///< 1/kg
-    std::vector<Vec3> invInertia;      ///< principal 1/(kg m^2), body frame
+    std::vector<Vec3> force;                  ///< total contact force, N (gravity added in the integrator)
+    std::vector<Vec3> torque;        ///< contact torque about the COM, N m (without rolling friction)
+    std::vector<Real> rollingMoment; ///< sum of |rolling-friction torque| magnitudes, N m (Eq. 11)
+    std::vector<Vec3> externalForce; ///< user-applied constant force, N (zero unless set)
+    std::vector<Real> invMass;       ///< 1/kg
+    std::vector<Vec3> invInertia;    ///< principal 1/(kg m^2), body frame
     // --- cold clump bookkeeping ---
-    std::vector<Real> mass;            ///< kg
-    std::vector<Vec3> inertia;         ///< principal moments, kg m^2
-    std::vector<Real> scale;           ///< size scale factor applied to the template
+    std::vector<Real> mass;    ///< kg
+    std::vector<Vec3> inertia; ///< principal moments, kg m^2
+    std::vector<Real> scale;   ///< size scale factor applied to the template
     std::vector<TemplateId> templateId;
     std::vector<MaterialId> material;
     std::vector<std::uint32_t> firstSphere;
     std::vector<std::uint32_t> sphereCount;
     std::vector<std::uint8_t> centred; ///< 1: one sphere at the COM (no rotation needed for it)
     std::vector<std::uint8_t> simple;  ///< 1: centred and isotropic (the integrator's fast path)
-    std::vector<std::uint64_t> id; ///< stable user-visible id
+    std::vector<std::uint64_t> id;     ///< stable user-visible id
 
     // --- spheres ---
-    std::vector<Vec3> spherePosition;   ///< world centre, m (from the owner's pose)
-    std::vector<Vec3> sphereOffset;     ///< centre in the owner's body frame, scaled, m
-    std::vector<Real> sphereRadius;     ///< scaled radius, m
-    std::vector<std::uint32_t> sphereOwner; ///< owning clump index
-    std::vector<std::uint32_t> sphereSlot;  ///< index of the sphere in its template
+    std::vector<Vec3> spherePosition;               ///< world centre, m (from the owner's pose)
+    std::vector<Vec3> sphereOffset;                 ///< centre in the owner's body frame, scaled, m
+    std::vector<Real> sphereRadius;                 ///< scaled radius, m
+    std::vector<std::uint32_t> sphereOwner;         ///< owning clump index
+    std::vector<std::uint32_t> sphereSlot;          ///< index of the sphere in its template
     std::vector<SphereKinematics> sphereKinematics; ///< contact-loop view of each sphere (derived)
 
     std::size_t ClumpCount() const { return position.size(); }

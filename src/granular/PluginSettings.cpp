@@ -18,11 +18,9 @@ std::string PluginSettings::GetChoice(const std::string& key, const std::vector<
 {
     mRead.insert(key);
     auto it = mValues.find(key);
-    if (it == mValues.end())
-        return fallback;
+    if (it == mValues.end()) return fallback;
     for (const auto& c : choices)
-        if (c == it->second)
-            return c;
+        if (c == it->second) return c;
     std::string list;
     for (const auto& c : choices)
         list += (list.empty() ? "" : ", ") + c;
@@ -33,8 +31,7 @@ Real PluginSettings::GetReal(const std::string& key, Real fallback) const
 {
     mRead.insert(key);
     auto it = mValues.find(key);
-    if (it == mValues.end())
-        return fallback;
+    if (it == mValues.end()) return fallback;
     char* end = nullptr;
     const Real v = std::strtod(it->second.c_str(), &end);
     Require(end && *end == '\0' && !it->second.empty() && std::isfinite(v), mContext, ": key '", key,

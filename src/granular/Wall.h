@@ -12,10 +12,10 @@ namespace grit
 /// Geometry of one sphere-wall contact as a wall reports it.
 struct WallContactGeometry
 {
-    Real overlap = 0;               ///< m, > 0 overlapping, < 0 a gap
-    Vec3 normal = Vec3::UnitZ();    ///< unit, from the wall towards the sphere centre
-    Vec3 point = Vec3::Zero();      ///< contact point on the wall surface, m
-    Vec3 velocity = Vec3::Zero();   ///< wall surface velocity at the point, m/s
+    Real overlap = 0;             ///< m, > 0 overlapping, < 0 a gap
+    Vec3 normal = Vec3::UnitZ();  ///< unit, from the wall towards the sphere centre
+    Vec3 point = Vec3::Zero();    ///< contact point on the wall surface, m
+    Vec3 velocity = Vec3::Zero(); ///< wall surface velocity at the point, m/s
 };
 
 /// A wall. Triangle-mesh walls (coupled rigid bodies) implement the same interface later.
@@ -45,6 +45,7 @@ private:
 };
 
 /// Adds the five planes of an open-top box [lo, hi] (m) with inward normals (or six with `closedTop`).
-std::vector<std::unique_ptr<Wall>> MakeBoxWalls(const Vec3& lo, const Vec3& hi, MaterialId mat, bool closedTop);
+std::vector<std::unique_ptr<Wall>> MakeBoxWalls(const Vec3& lo, const Vec3& hi, MaterialId mat,
+                                                bool closedTop);
 
 } // namespace grit

@@ -15,16 +15,17 @@ namespace grit
 
 namespace
 {
-constexpr std::size_t kChunk = 256; // contacts per model call
-constexpr Real kFar = -1e300;       // overlap reported for pairs far out of range
-constexpr int kMaxHistory = 8;      // history Reals per contact a model may keep
+constexpr std::size_t kChunk = 256;  // contacts per model call
+constexpr Real kFar = -1e300;        // overlap reported for pairs far out of range
+constexpr int kMaxHistory = 8;       // history Reals per contact a model may keep
 constexpr std::size_t kPrefetch = 8; // how far ahead scattered records are prefetched
 } // namespace
 
 GranularWorld::GranularWorld(const WorldSettings& settings) : mSettings(settings)
 {
     Require(settings.gravity.allFinite(), "world: gravity must be three finite numbers (m/s^2)");
-    Require(std::isfinite(settings.skin) && settings.skin >= 0, "world: skin must be a non-negative number (m)");
+    Require(std::isfinite(settings.skin) && settings.skin >= 0,
+            "world: skin must be a non-negative number (m)");
     for (int k = 0; k < 3; ++k)
         if (settings.domain.periodic[k])
             Require(settings.domain.Length(k) > 0, "world: periodic axis ", k, " needs hi > lo");
@@ -36,8 +37,8 @@ TemplateId GranularWorld::AddTemplate(const ClumpTemplate& t)
     return TemplateId(mTemplates.size() - 1);
 }
 
-std::uint32_t GranularWorld::AddClump(TemplateId tpl, const Vec3& x, const Quat& q, Real scale, MaterialId mat,
-                                      const Vec3& v, const Vec3& w)
+std::uint32_t GranularWorld::AddClump(TemplateId tpl, const Vec3& x, const Quat& q, Real scale,
+                                      MaterialId mat, const Vec3& v, const Vec3& w)
 {
     Require(tpl < mTemplates.size(), "clump: unknown template id ", tpl);
     Require(mat < mMaterials.Count(), "clump: unknown material id ", mat);
@@ -59,8 +60,8 @@ std::size_t GranularWorld::AddWall(std::unique_ptr<Wall> wall)
 void GranularWorld::SetContactModel(std::unique_ptr<ContactModel> model)
 {
     Require(model != nullptr, "world: contact model is null");
-    Require(model->HistorySize() >= 0 && model->HistorySize() <= kMaxHistory, "contact model '", model->Name(),
-            "': history size ", model->HistorySize(), " outside [0, ", kMaxHistory, "]");
+    Require(model->HistorySize() >= 0 && model->HistorySize() <= kMaxHistory, "contact model '",
+            model->Name(), "': history size ", model->HistorySize(), " outside [0, ", kMaxHistory, "]");
     mModel = std::move(model);
     mPairs = ContactList();
     mWallContacts = ContactList();
@@ -113,15 +114,13 @@ void GranularWorld::Prepare()
     mRange = 0;
     for (MaterialId a = 0; a < mMaterials.Count(); ++a)
     {
-        if (!used[a])
-            continue;
+        if (!used[a]) continue;
         for (MaterialId b = 0; b < mMaterials.Count(); ++b)
         {
             bool needed = used[b] != 0;
             for (const auto& w : mWalls)
                 needed |= w->material == b;
-            if (!needed)
-                continue;
+            if (!needed) continue;
             mRange = std::max(mRange, mModel->InteractionRange(mMaterials.Pair(a, b), rmax));
         }
     }
@@ -170,7 +169,8 @@ void GranularWorld::Rebuild()
     // Reduction index: per sphere, where its side-i contacts start in the sorted lists; per clump,
     // the contacts where it is side j, in contact order.
     const std::size_t nc = P.ClumpCount();
-    auto firstBySphere = [ns](const std::vector<std::uint64_t>& sorted, std::vector<std::uint32_t>& start) {
+    auto firstBySphere = [ns](const std::vector<std::uint64_t>& sorted, std::vector<std::uint32_t>& start)
+    {
         start.assign(ns + 1, 0);
         for (std::uint64_t key : sorted)
             ++start[KeyFirst(key) + 1];
@@ -198,8 +198,7 @@ void GranularWorld::Rebuild()
 
 bool GranularWorld::NeedRebuild(Real worstDisplacement2) const
 {
-    if (mSettings.rebuildEvery > 0 && mStepsSinceRebuild >= mSettings.rebuildEvery)
-        return true;
+    if (mSettings.rebuildEvery > 0 && mStepsSinceRebuild >= mSettings.rebuildEvery) return true;
     const Real half = 0.5 * mSkin;
     return worstDisplacement2 > half * half;
 }
@@ -303,13 +302,11 @@ template <int kHistory> void GranularWorld::PairForces()
             for (std::size_t k = b; k < e; ++k)
             {
                 // Partner records are scattered: ask for them a few pairs ahead.
-                if (k + kPrefetch < n)
-                    __builtin_prefetch(&K[KeySecond(mPairs.key[k + kPrefetch])]);
+                if (k + kPrefetch < n) __builtin_prefetch(&K[KeySecond(mPairs.key[k + kPrefetch])]);
                 const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
                 const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
                 Vec3 d = A.x - B.x;
-                if (periodic)
-                    d = image(d);
+                if (periodic) d = image(d);
                 const Real reach = A.r + B.r, d2 = d.squaredNorm();
                 if (d2 >= (reach + far) * (reach + far) || d2 == 0)
                 {
@@ -366,10 +363,8 @@ template <int kHistory> void GranularWorld::PairForces()
                 r.force = f;
                 r.torqueI = -ch.leverI[q] * nxf;
                 r.torqueJ = -ch.leverJ[q] * nxf;
-                if (!A.centred)
-                    r.torqueI += A.arm.cross(f);
-                if (!B.centred)
-                    r.torqueJ -= B.arm.cross(f);
+                if (!A.centred) r.torqueI += A.arm.cross(f);
+                if (!B.centred) r.torqueJ -= B.arm.cross(f);
                 if (ch.roll[q] == 0) // mu_r = 0 for most materials: skip the roots
                     r.rollI = r.rollJ = 0;
                 else
@@ -484,8 +479,7 @@ void GranularWorld::Reduce()
 
 void GranularWorld::Step(std::size_t steps)
 {
-    if (mDirty)
-        Prepare();
+    if (mDirty) Prepare();
     const Real h = 0.5 * mDt;
     for (std::size_t s = 0; s < steps; ++s)
     {
@@ -510,9 +504,12 @@ void GranularWorld::Step(std::size_t steps)
 Real GranularWorld::KineticEnergy() const
 {
     const ParticleStore& P = mParticles;
-    return DeterministicSum(P.ClumpCount(), [&](std::size_t c) {
-        return 0.5 * P.mass[c] * P.velocity[c].squaredNorm() + 0.5 * P.angularVelocity[c].dot(P.angularMomentum[c]);
-    });
+    return DeterministicSum(P.ClumpCount(),
+                            [&](std::size_t c)
+                            {
+                                return 0.5 * P.mass[c] * P.velocity[c].squaredNorm() +
+                                       0.5 * P.angularVelocity[c].dot(P.angularMomentum[c]);
+                            });
 }
 
 Vec3 GranularWorld::Momentum() const
@@ -527,8 +524,7 @@ Vec3 GranularWorld::WallForce(std::size_t w) const
 {
     Vec3 f = Vec3::Zero();
     for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
-        if (KeySecond(mWallContacts.key[k]) == w)
-            f -= mWallContacts.result[k].force;
+        if (KeySecond(mWallContacts.key[k]) == w) f -= mWallContacts.result[k].force;
     return f;
 }
 

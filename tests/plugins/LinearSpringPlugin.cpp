@@ -32,10 +32,10 @@ private:
 
 extern "C" int grit_register_plugins(int abi, grit::ContactModelRegistry* registry)
 {
-    if (abi != grit::kPluginAbiVersion)
-        return 1;
+    if (abi != grit::kPluginAbiVersion) return 1;
     registry->Register("test_linear_spring", "linear spring, key stiffness (N/m)",
-                       [](const grit::PluginSettings& s) -> std::unique_ptr<grit::ContactModel> {
+                       [](const grit::PluginSettings& s) -> std::unique_ptr<grit::ContactModel>
+                       {
                            const grit::Real k = s.GetReal("stiffness", 1e5);
                            s.Finish("test_linear_spring");
                            return std::make_unique<LinearSpring>(k);

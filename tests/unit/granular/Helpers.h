@@ -30,7 +30,10 @@ inline MaterialProps Rigid(const std::string& name)
     return m;
 }
 
-inline PairProps Pair(Real e, Real mus = 0, Real mur = 0, Real gamma = 0) { return {e, mus, mur, gamma}; }
+inline PairProps Pair(Real e, Real mus = 0, Real mur = 0, Real gamma = 0)
+{
+    return {e, mus, mur, gamma};
+}
 
 /// World with no gravity (unless given), one sphere template of radius r (m).
 struct Scene

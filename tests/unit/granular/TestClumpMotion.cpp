@@ -15,10 +15,11 @@ TEST_CASE("Free asymmetric clump conserves angular momentum (round-off) and ener
     const MaterialId m = w.Materials().Add(Elastic("m", 1e8, 0.25, 2500));
     w.Materials().SetPair(m, m, Pair(0.5, 0.5));
     const TemplateId t = w.AddTemplate(ClumpTemplate(
-        "tri", {{Vec3(0, 0, 0), 0.01}, {Vec3(0.012, 0.004, -0.002), 0.008}, {Vec3(-0.003, 0.011, 0.006), 0.006}}));
+        "tri",
+        {{Vec3(0, 0, 0), 0.01}, {Vec3(0.012, 0.004, -0.002), 0.008}, {Vec3(-0.003, 0.011, 0.006), 0.006}}));
     // Spin about an axis near the intermediate one, the hard case (it tumbles).
-    w.AddClump(t, Vec3::Zero(), Quat(Eigen::AngleAxis<Real>(0.3, Vec3(1, 2, 3).normalized())), 1, m, Vec3(0.1, 0, 0),
-               Vec3(3, 40, 5));
+    w.AddClump(t, Vec3::Zero(), Quat(Eigen::AngleAxis<Real>(0.3, Vec3(1, 2, 3).normalized())), 1, m,
+               Vec3(0.1, 0, 0), Vec3(3, 40, 5));
     w.SetContactModel(HertzMindlin());
     w.SetTimeStep(dt);
     w.Step(1);
@@ -41,7 +42,8 @@ TEST_CASE("Free asymmetric clump conserves angular momentum (round-off) and ener
 
 TEST_CASE("Energy error of the free rotation shrinks as dt^2 (second order)", "[clump][integrator]")
 {
-    auto run = [](Real dt) {
+    auto run = [](Real dt)
+    {
         WorldSettings ws;
         ws.gravity = Vec3::Zero();
         GranularWorld w(ws);

@@ -31,8 +31,7 @@ MassProperties Voxelise(const std::vector<TemplateSphere>& spheres, int n)
                 bool inside = false;
                 for (const auto& s : spheres)
                     inside |= (x - s.center).squaredNorm() <= s.radius * s.radius;
-                if (!inside)
-                    continue;
+                if (!inside) continue;
                 m += dv;
                 first += dv * x;
                 second += dv * x * x.transpose();
@@ -96,6 +95,7 @@ TEST_CASE("A single sphere is exact", "[clump]")
 
 TEST_CASE("Bad templates are rejected with the template's name", "[clump]")
 {
-    CHECK_THROWS_WITH(ClumpTemplate("bad", {{Vec3::Zero(), -1.0}}), Catch::Contains("'bad'") && Catch::Contains("radius"));
+    CHECK_THROWS_WITH(ClumpTemplate("bad", {{Vec3::Zero(), -1.0}}),
+                      Catch::Contains("'bad'") && Catch::Contains("radius"));
     CHECK_THROWS_WITH(ClumpTemplate("empty", {}), Catch::Contains("at least one sphere"));
 }

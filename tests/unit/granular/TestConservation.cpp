@@ -22,8 +22,7 @@ Real ContactEnergy(const GranularWorld& w, Real Estar)
         const Vec3 d = w.Settings().domain.MinImage(P.spherePosition[i] - P.spherePosition[j]);
         const Real delta = P.sphereRadius[i] + P.sphereRadius[j] - d.norm();
         const Real Rstar = P.sphereRadius[i] * P.sphereRadius[j] / (P.sphereRadius[i] + P.sphereRadius[j]);
-        if (delta > 0)
-            u += 8.0 / 15.0 * Estar * std::sqrt(Rstar) * std::pow(delta, 2.5);
+        if (delta > 0) u += 8.0 / 15.0 * Estar * std::sqrt(Rstar) * std::pow(delta, 2.5);
     }
     return u;
 }

@@ -36,7 +36,8 @@ std::uint64_t SettleHash(int threads, bool periodic, const std::string& material
     f.scale = {0.05, 0.9, 1.1};
     f.velocity = 0.2;
     FillLattice(w, f);
-    w.SetContactModel(MakeBuiltinRegistry().Create(FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin", {}));
+    w.SetContactModel(
+        MakeBuiltinRegistry().Create(FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin", {}));
     w.SetTimeStepFraction(0.25);
     REQUIRE(w.Particles().ClumpCount() >= 2000);
     w.Step(1500);
@@ -48,7 +49,8 @@ std::uint64_t SettleHash(int threads, bool periodic, const std::string& material
 TEST_CASE("Settling bed of 2000+ clumps: same state hash at 1, 2 and 3 threads", "[determinism]")
 {
     const int saved = GetThreadCount();
-    for (const auto& [periodic, material] : {std::pair{false, std::string("1636")}, std::pair{true, std::string("1308")}})
+    for (const auto& [periodic, material] :
+         {std::pair{false, std::string("1636")}, std::pair{true, std::string("1308")}})
     {
         INFO("periodic " << periodic << ", material " << material);
         const std::uint64_t h1 = SettleHash(1, periodic, material);

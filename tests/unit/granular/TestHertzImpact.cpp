@@ -21,7 +21,8 @@ struct ImpactResult
 ImpactResult Run(GranularWorld& w, bool wall, Real vApproach, Real dt, Real r)
 {
     w.SetTimeStep(dt);
-    auto overlap = [&] {
+    auto overlap = [&]
+    {
         const auto& P = w.Particles();
         return wall ? r - P.position[0].z() : 2 * r - (P.position[1] - P.position[0]).norm();
     };
@@ -31,10 +32,8 @@ ImpactResult Run(GranularWorld& w, bool wall, Real vApproach, Real dt, Real r)
     {
         w.Step();
         const Real d = overlap();
-        if (prev <= 0 && d > 0)
-            tStart = w.Time() - dt * d / (d - prev);
-        if (prev > 0 && d <= 0)
-            tEnd = w.Time() - dt * d / (d - prev);
+        if (prev <= 0 && d > 0) tStart = w.Time() - dt * d / (d - prev);
+        if (prev > 0 && d <= 0) tEnd = w.Time() - dt * d / (d - prev);
         out.deltaMax = std::max(out.deltaMax, d);
         const Real f = wall ? w.WallForce(0).norm() : w.Particles().force[0].norm();
         out.forceMax = std::max(out.forceMax, f);
@@ -96,14 +95,13 @@ void CheckHertz(const ImpactResult& got, const HertzAnswer& want)
 Real ReboundRk4(Real e, bool clip)
 {
     const Real beta = DampingRatioFromRestitution(e);
-    auto acc = [&](Real x, Real v) {
-        if (x <= 0)
-            return 0.0;
+    auto acc = [&](Real x, Real v)
+    {
+        if (x <= 0) return 0.0;
         // F = k x^1.5 + c v with k = 1 (units), S_n = 1.5 k x^0.5, c = 2 sqrt(5/6) beta sqrt(S_n m).
         const Real c = 2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(1.5 * std::sqrt(x));
         Real f = x * std::sqrt(x) + c * v;
-        if (clip)
-            f = std::max(f, 0.0);
+        if (clip) f = std::max(f, 0.0);
         return -f;
     };
     Real x = 0, v = 1, h = 1e-4;
@@ -115,8 +113,7 @@ Real ReboundRk4(Real e, bool clip)
         const Real k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
         x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
         v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-        if (x <= 0 && s > 10)
-            return -v;
+        if (x <= 0 && s > 10) return -v;
     }
     return -1;
 }
@@ -125,7 +122,10 @@ Real ReboundRk4(Real e, bool clip)
 TEST_CASE("Chung-Ooi test 1: two glass spheres and two limestone spheres head-on", "[hertz][chung-ooi]")
 {
     const Real fraction = GENERATE(1.0 / 60, 1.0 / 200);
-    struct Case { Real E, nu, rho; };
+    struct Case
+    {
+        Real E, nu, rho;
+    };
     for (const Case c : {Case{4.8e10, 0.20, 2800}, Case{2.0e10, 0.25, 2500}})
     {
         const Real r = 0.010, v = 10.0;
@@ -147,24 +147,32 @@ TEST_CASE("Chung-Ooi test 1: the derived glass numbers of the reference table", 
 TEST_CASE("Chung-Ooi test 2: Al and Mg alloy spheres on a rigid plane", "[hertz][chung-ooi]")
 {
     const Real fraction = GENERATE(1.0 / 60, 1.0 / 200);
-    struct Case { Real E, nu, rho; };
+    struct Case
+    {
+        Real E, nu, rho;
+    };
     for (const Case c : {Case{7.0e10, 0.30, 2699}, Case{4.0e10, 0.35, 1800}})
     {
         const Real r = 0.10, v = 0.2;
         const Real mass = c.rho * 4.0 / 3.0 * kPi * r * r * r;
-        CheckHertz(SphereWall(c.E, c.nu, c.rho, r, v, 1.0, fraction), Hertz(c.E / (1 - c.nu * c.nu), r, mass, v));
+        CheckHertz(SphereWall(c.E, c.nu, c.rho, r, v, 1.0, fraction),
+                   Hertz(c.E / (1 - c.nu * c.nu), r, mass, v));
     }
 }
 
 TEST_CASE("Chung-Ooi test 3: Al oxide and cast iron on a rigid plane, e = 1", "[hertz][chung-ooi]")
 {
     const Real fraction = GENERATE(1.0 / 60, 1.0 / 200);
-    struct Case { Real E, nu, rho; };
+    struct Case
+    {
+        Real E, nu, rho;
+    };
     for (const Case c : {Case{3.8e11, 0.23, 4000}, Case{1.0e11, 0.25, 7000}})
     {
         const Real r = 0.0025, v = 3.9;
         const Real mass = c.rho * 4.0 / 3.0 * kPi * r * r * r;
-        CheckHertz(SphereWall(c.E, c.nu, c.rho, r, v, 1.0, fraction), Hertz(c.E / (1 - c.nu * c.nu), r, mass, v));
+        CheckHertz(SphereWall(c.E, c.nu, c.rho, r, v, 1.0, fraction),
+                   Hertz(c.E / (1 - c.nu * c.nu), r, mass, v));
     }
 }
 
@@ -179,7 +187,8 @@ TEST_CASE("Chung-Ooi test 3 sweep: rebound equals nominal e when tension is allo
     }
 }
 
-TEST_CASE("Restitution sweep with the normal force clipped at zero follows the clipped rule", "[hertz][restitution]")
+TEST_CASE("Restitution sweep with the normal force clipped at zero follows the clipped rule",
+          "[hertz][restitution]")
 {
     const Real fraction = GENERATE(1.0 / 60, 1.0 / 200);
     // The reference table's row, re-derived here by RK4 and checked against the table too.

@@ -13,8 +13,8 @@ namespace
 constexpr Real kE = 2.5e7, kNu = 0.25, kGamma = 9.0, kR = 0.0095; // GEMM-like, 1308's gamma
 
 // Evaluates the model on one contact with the given overlap and history; returns the normal force.
-Real ModelForce(const ContactModel& model, const PairCoeffs& c, Real delta, Real Rstar, std::vector<Real>& hist,
-                bool& touching)
+Real ModelForce(const ContactModel& model, const PairCoeffs& c, Real delta, Real Rstar,
+                std::vector<Real>& hist, bool& touching)
 {
     const Vec3 n = Vec3::UnitZ(), v = Vec3::Zero();
     const Real m = 1.0;
@@ -77,7 +77,8 @@ TEST_CASE("JKR force-overlap curve matches Eqs. 12-13 at several points", "[jkr]
         bool touching = false;
         const Real f = ModelForce(model, c, delta, Rstar, hist, touching);
         const Real a = ContactRadiusBisect(delta, c.Estar, Rstar);
-        const Real want = -4 * std::sqrt(kPi * kGamma * c.Estar) * std::pow(a, 1.5) + 4 * c.Estar * a * a * a / (3 * Rstar);
+        const Real want =
+            -4 * std::sqrt(kPi * kGamma * c.Estar) * std::pow(a, 1.5) + 4 * c.Estar * a * a * a / (3 * Rstar);
         INFO("delta = " << delta);
         CHECK(touching);
         CHECK(f == Approx(want).epsilon(1e-9));
@@ -90,7 +91,8 @@ TEST_CASE("JKR: bond forms at touch, persists past it, breaks at delta_c with -(
     HertzMindlinJkrModel model;
     const Real Rstar = kR / 2;
     const parts::Jkr jkr(kGamma, c.Estar, Rstar);
-    // Analytic end of the branch: a_c = (pi gamma R*^2 / (4 E*))^(1/3), delta_c = a_c^2/R* - 2 sqrt(pi gamma a_c / E*).
+    // Analytic end of the branch: a_c = (pi gamma R*^2 / (4 E*))^(1/3), delta_c = a_c^2/R* - 2 sqrt(pi gamma
+    // a_c / E*).
     const Real ac = std::cbrt(kPi * kGamma * Rstar * Rstar / (4 * c.Estar));
     const Real dcWant = ac * ac / Rstar - 2 * std::sqrt(kPi * kGamma * ac / c.Estar);
     CHECK(jkr.deltaCrit == Approx(dcWant).epsilon(1e-12));
@@ -131,8 +133,7 @@ TEST_CASE("JKR pull-off under force control: -3 pi gamma R* within 0.5 %", "[jkr
     {
         w.Particles().externalForce[0] = Vec3(0, 0, 1.5 * Fpull * w.Time() / ramp);
         w.Step();
-        if (w.TouchingWallCount() == 0 && w.Time() > 0.1)
-            break;
+        if (w.TouchingWallCount() == 0 && w.Time() > 0.1) break;
         maxTension = std::max(maxTension, w.WallForce(0).z());
     }
     INFO("ramp " << ramp << " s");

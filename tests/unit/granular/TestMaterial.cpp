@@ -27,10 +27,13 @@ TEST_CASE("Pair coefficients follow Eqs. 3 and 6", "[material]")
 TEST_CASE("Bad material input names the material, the key and the expected form", "[material]")
 {
     MaterialTable t;
-    CHECK_THROWS_WITH(t.Add(Elastic("sand", -1, 0.25, 3300)), Catch::Contains("'sand'") && Catch::Contains("youngs_modulus"));
-    CHECK_THROWS_WITH(t.Add(Elastic("sand", 1e7, 0.6, 3300)), Catch::Contains("poisson_ratio") && Catch::Contains("[0, 0.5)"));
+    CHECK_THROWS_WITH(t.Add(Elastic("sand", -1, 0.25, 3300)),
+                      Catch::Contains("'sand'") && Catch::Contains("youngs_modulus"));
+    CHECK_THROWS_WITH(t.Add(Elastic("sand", 1e7, 0.6, 3300)),
+                      Catch::Contains("poisson_ratio") && Catch::Contains("[0, 0.5)"));
     const MaterialId m = t.Add(Elastic("sand", 1e7, 0.25, 3300));
-    CHECK_THROWS_WITH(t.SetPair(m, m, Pair(0.0)), Catch::Contains("restitution") && Catch::Contains("(0, 1]"));
+    CHECK_THROWS_WITH(t.SetPair(m, m, Pair(0.0)),
+                      Catch::Contains("restitution") && Catch::Contains("(0, 1]"));
     CHECK_THROWS_WITH(t.SetPair(m, m, Pair(0.5, -1)), Catch::Contains("static_friction"));
     CHECK_THROWS_WITH(t.Pair(m, m), Catch::Contains("no interaction defined") && Catch::Contains("sand"));
     CHECK_THROWS_WITH(FindGemm("9999"), Catch::Contains("1311"));
@@ -57,7 +60,8 @@ TEST_CASE("Contact models come from the registry; unknown names and keys are err
     const ContactModelRegistry r = MakeBuiltinRegistry();
     CHECK(r.Has("hertz_mindlin"));
     CHECK(r.Has("hertz_mindlin_jkr"));
-    CHECK(r.Create("hertz_mindlin", PluginSettings("t", {{"normal_tension", "clip"}}))->Name() == "hertz_mindlin");
+    CHECK(r.Create("hertz_mindlin", PluginSettings("t", {{"normal_tension", "clip"}}))->Name() ==
+          "hertz_mindlin");
     CHECK_THROWS_WITH(r.Create("hertz", {}), Catch::Contains("hertz_mindlin_jkr"));
     CHECK_THROWS_WITH(r.Create("hertz_mindlin", PluginSettings("scene.yaml", {{"normal_tension", "maybe"}})),
                       Catch::Contains("scene.yaml") && Catch::Contains("allow, clip"));

@@ -6,7 +6,8 @@
 using namespace grit;
 using namespace grit::test;
 
-TEST_CASE("Chung-Ooi test 4: oblique impact of an Al oxide sphere in gross sliding", "[hertz][friction][chung-ooi]")
+TEST_CASE("Chung-Ooi test 4: oblique impact of an Al oxide sphere in gross sliding",
+          "[hertz][friction][chung-ooi]")
 {
     const Real r = 0.0025, V = 3.9, mu = 0.092, e = 0.98, E = 3.8e11, nu = 0.23, rho = 4000;
     const Real fraction = GENERATE(1.0 / 60, 1.0 / 200);
@@ -41,7 +42,6 @@ TEST_CASE("Chung-Ooi test 4: oblique impact of an Al oxide sphere in gross slidi
         CHECK(P.velocity[0].x() / vt == Approx(etWant).epsilon(0.02));
         CHECK(std::abs(P.angularVelocity[0].y()) == Approx(spinWant).epsilon(0.02));
         CHECK(P.velocity[0].z() / vn == Approx(e).epsilon(0.01));
-        if (thetaDeg == 50.0)
-            CHECK(spinWant == Approx(456.65).epsilon(1e-4));
+        if (thetaDeg == 50.0) CHECK(spinWant == Approx(456.65).epsilon(1e-4));
     }
 }

@@ -32,5 +32,6 @@ TEST_CASE("An external contact-model library loads, registers and runs", "[plugi
 TEST_CASE("Loading a missing plugin library names the file", "[plugins]")
 {
     ContactModelRegistry r;
-    CHECK_THROWS_WITH(r.LoadLibrary("/nonexistent/libplugin.so"), Catch::Contains("/nonexistent/libplugin.so"));
+    CHECK_THROWS_WITH(r.LoadLibrary("/nonexistent/libplugin.so"),
+                      Catch::Contains("/nonexistent/libplugin.so"));
 }

@@ -49,8 +49,7 @@ TEST_CASE("Slide to roll: rolling starts at 2 v0 / (7 mu g) with speed 5 v0 / 7"
         w.Step();
         const auto& P = w.Particles();
         const Real slip = P.velocity[0].x() - P.angularVelocity[0].y() * kR;
-        if (tRoll < 0 && slip < 1e-3 * v0)
-            tRoll = w.Time();
+        if (tRoll < 0 && slip < 1e-3 * v0) tRoll = w.Time();
     }
     INFO("dt fraction " << fraction);
     CHECK(tRoll == Approx(tWant).epsilon(0.01));
@@ -60,7 +59,8 @@ TEST_CASE("Slide to roll: rolling starts at 2 v0 / (7 mu g) with speed 5 v0 / 7"
     CHECK(lost == Approx(mass * v0 * v0 / 7).epsilon(0.01));
 }
 
-TEST_CASE("Rolling resistance: deceleration (5/7) mu_r g and stopping distance 7 v0^2 / (10 mu_r g)", "[plane][rolling]")
+TEST_CASE("Rolling resistance: deceleration (5/7) mu_r g and stopping distance 7 v0^2 / (10 mu_r g)",
+          "[plane][rolling]")
 {
     const Real fraction = GENERATE(0.1, 0.3);
     const Real mur = 0.02, v0 = 0.2;
@@ -82,14 +82,16 @@ TEST_CASE("Rolling resistance: deceleration (5/7) mu_r g and stopping distance 7
     CHECK(std::abs(w.Particles().angularVelocity[0].y()) < 1e-4 * v0 / kR);
 }
 
-TEST_CASE("Incline: rolls at (5/7) g sin(theta) when tan(theta) <= 3.5 mu, else slides at g (sin - mu cos)", "[plane][friction]")
+TEST_CASE("Incline: rolls at (5/7) g sin(theta) when tan(theta) <= 3.5 mu, else slides at g (sin - mu cos)",
+          "[plane][friction]")
 {
     const Real fraction = GENERATE(0.1, 0.3);
     const Real mu = 0.2; // rolling limit: tan(theta) = 0.7, theta = 35 deg
     for (Real deg : {20.0, 30.0, 45.0, 60.0})
     {
         const Real th = deg * kPi / 180;
-        Plane p = MakePlane(mu, 0, kG * Vec3(std::sin(th), 0, -std::cos(th)), fraction, Vec3::Zero(), Vec3::Zero());
+        Plane p =
+            MakePlane(mu, 0, kG * Vec3(std::sin(th), 0, -std::cos(th)), fraction, Vec3::Zero(), Vec3::Zero());
         auto& w = *p.s.world;
         w.Step(std::size_t(0.2 / w.TimeStep()));
         const auto& P = w.Particles();
@@ -106,14 +108,16 @@ TEST_CASE("Incline: rolls at (5/7) g sin(theta) when tan(theta) <= 3.5 mu, else 
     }
 }
 
-TEST_CASE("Incline with rolling resistance: at rest while tan(theta) <= mu_r, rolls away above", "[plane][rolling]")
+TEST_CASE("Incline with rolling resistance: at rest while tan(theta) <= mu_r, rolls away above",
+          "[plane][rolling]")
 {
     const Real fraction = GENERATE(0.1, 0.3);
     const Real mur = 0.1;
     for (Real tanTh : {0.05, 0.09, 0.12})
     {
         const Real th = std::atan(tanTh);
-        Plane p = MakePlane(0.8, mur, kG * Vec3(std::sin(th), 0, -std::cos(th)), fraction, Vec3::Zero(), Vec3::Zero());
+        Plane p = MakePlane(0.8, mur, kG * Vec3(std::sin(th), 0, -std::cos(th)), fraction, Vec3::Zero(),
+                            Vec3::Zero());
         auto& w = *p.s.world;
         w.Step(std::size_t(0.5 / w.TimeStep()));
         const Real x = w.Particles().position[0].x();
