@@ -52,11 +52,7 @@ void HertzMindlinModel::Compute(const ContactBatch& b) const
         const Vec3 vt = v - vn * n;
         const Real St = parts::TangentialStiffness(c.Gstar, a);
         const Real ct = c.dampT * am;
-        Vec3 xi(hist[0], hist[1], hist[2]);
-        const Vec3 Ft = parts::MindlinTangential(xi, n, vt, b.dt, St, ct, c.mus, Fn);
-        hist[0] = xi.x();
-        hist[1] = xi.y();
-        hist[2] = xi.z();
+        const Vec3 Ft = parts::MindlinTangential(hist, n, vt, b.dt, St, ct, c.mus, Fn);
         b.force[k] = Fn * n + Ft;
         b.rollingLoad[k] = parts::RollingLoad(c.mur, Fn);
         b.touching[k] = 1;

@@ -71,6 +71,18 @@ inline Vec3 MindlinTangential(Vec3& xi, const Vec3& n, const Vec3& vt, Real dt, 
     return Ft;
 }
 
+/// MindlinTangential on a history kept as three Reals `hist` (m), read and written in place.
+inline Vec3 MindlinTangential(Real* hist, const Vec3& n, const Vec3& vt, Real dt, Real St, Real ct, Real mu,
+                              Real load)
+{
+    Vec3 xi(hist[0], hist[1], hist[2]);
+    const Vec3 Ft = MindlinTangential(xi, n, vt, dt, St, ct, mu, load);
+    hist[0] = xi.x();
+    hist[1] = xi.y();
+    hist[2] = xi.z();
+    return Ft;
+}
+
 /// Rolling friction of Eq. 11 (EDEM "standard"): the torque magnitude is mu_r F_load d, with d the
 /// arm of the contact point; this returns mu_r F_load (N), the engine multiplies by d and applies it
 /// against the particle's own angular velocity without reversing it.
