@@ -6,10 +6,13 @@
 #include "granular/Gemm.h"
 #include "granular/World.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace grit;
 
@@ -19,9 +22,10 @@ namespace
 void Usage()
 {
     std::puts("usage: grit settle [--material NAME] [--count N] [--spheres K] [--threads T] [--time S]\n"
-              "  Settles N clumps of K spheres (r = 9.5 mm, 37.47 % overlap, GEMM material NAME,\n"
-              "  default 1311) in a 0.3 x 0.2 m box under gravity for S seconds of simulated time\n"
-              "  (default 1.0) and prints what it did. SI units throughout.");
+              "  Settles up to N clumps (default 2000; the 0.4 x 0.3 x 1.2 m fill lattice holds about 1000)\n"
+              "  of K spheres (default 2; r = 9.5 mm, 37.47 % overlap, scale N(1, 0.1) in [0.8, 1.2]) of\n"
+              "  GEMM material NAME (default 1311) in an open box under gravity for S seconds of simulated\n"
+              "  time (default 1.0) and prints what it did. SI units throughout.");
 }
 
 int Settle(int argc, char** argv)
@@ -61,7 +65,7 @@ int Settle(int argc, char** argv)
     GranularWorld world(ws);
     const GemmIds ids = AddGemm(world.Materials(), material);
     const TemplateId tpl = world.AddTemplate(MakeSphereChainTemplate("gemm", spheres, 0.0095, 0.3747));
-    const Vec3 lo(0, 0, 0), hi(0.3, 0.2, 2.0);
+    const Vec3 lo(0, 0, 0), hi(0.4, 0.3, 1.2);
     for (auto& w : MakeBoxWalls(lo, hi, ids.geometry, false))
         world.AddWall(std::move(w));
     LatticeFill fill;
@@ -90,17 +94,32 @@ int Settle(int argc, char** argv)
                     world.KineticEnergy(), world.TouchingPairCount() + world.TouchingWallCount());
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Surface height: the mean over columns (about 4 cm square) of the highest sphere top in each.
     const auto& P = world.Particles();
-    Real top = 0, solid = 0;
+    const int nx = 10, ny = 7;
+    std::vector<Real> columnTop(nx * ny, 0.0);
+    Real mass = 0;
     for (std::size_t c = 0; c < P.ClumpCount(); ++c)
-        solid += P.mass[c] / 3300.0;
+        mass += P.mass[c];
     for (std::size_t s = 0; s < P.SphereCount(); ++s)
-        top = std::max(top, P.spherePosition[s].z() + P.sphereRadius[s]);
+    {
+        const Vec3& x = P.spherePosition[s];
+        const int i = std::clamp(int(x.x() / hi.x() * nx), 0, nx - 1);
+        const int j = std::clamp(int(x.y() / hi.y() * ny), 0, ny - 1);
+        columnTop[j * nx + i] = std::max(columnTop[j * nx + i], x.z() + P.sphereRadius[s]);
+    }
+    Real mean = 0, var = 0;
+    for (Real t : columnTop)
+        mean += t / Real(columnTop.size());
+    for (Real t : columnTop)
+        var += (t - mean) * (t - mean) / Real(columnTop.size());
     std::printf(
-        "settled: bed top %.4f m, bulk density %.0f kg/m^3 (solid volume / box volume below the top),\n"
-        "         %zu neighbour rebuilds, %.2f s wall time, %.3e particle-steps/s, state hash %016llx\n",
-        top, 3300.0 * solid / (0.3 * 0.2 * top), world.RebuildCount(), wall, double(placed) * steps / wall,
-        static_cast<unsigned long long>(world.StateHash()));
+        "settled: surface height %.4f m (column tops vary by %.4f m rms), bulk density %.0f kg/m^3\n"
+        "         (particle mass / box volume below the surface), %zu contacts, %zu neighbour rebuilds,\n"
+        "         %.2f s wall time, %.3e particle-steps/s, state hash %016llx\n",
+        mean, std::sqrt(var), mass / (hi.x() * hi.y() * mean),
+        world.TouchingPairCount() + world.TouchingWallCount(), world.RebuildCount(), wall,
+        double(placed) * steps / wall, static_cast<unsigned long long>(world.StateHash()));
     return 0;
 }
 
