@@ -23,6 +23,7 @@ endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/granular)
+add_subdirectory(src/rigid)
 add_subdirectory(plugins)
 add_subdirectory(src/app)
 
