@@ -13,6 +13,9 @@ void ContactList::Rebuild(std::vector<std::uint64_t>& newKeys)
     const std::size_t h = std::size_t(historySize);
     std::vector<Real> newHistory(n * h);
     std::vector<std::uint8_t> newTouching(n);
+    const bool wall = keepGeometry;
+    std::vector<WallContactGeometry> newGeometry(wall ? n : 0);
+    std::vector<std::uint8_t> newPresent(wall ? n : 0);
     // Both lists are sorted: each block of new keys finds its start in the old list by bisection,
     // then carries surviving histories by a merge. Blocks are fixed, so any thread count gives the
     // same result (it is a copy, not a sum, in any case).
@@ -31,11 +34,18 @@ void ContactList::Rebuild(std::vector<std::uint64_t>& newKeys)
             for (std::size_t q = 0; q < h; ++q)
                 newHistory[k * h + q] = kept ? history[o * h + q] : 0.0;
             newTouching[k] = kept ? touching[o] : 0;
+            if (wall)
+            {
+                newGeometry[k] = kept ? geometry[o] : WallContactGeometry();
+                newPresent[k] = kept ? present[o] : 0;
+            }
         }
     }
     key.swap(newKeys);
     history.swap(newHistory);
     touching.swap(newTouching);
+    geometry.swap(newGeometry);
+    present.swap(newPresent);
     result.assign(n, Result());
     point.assign(n, Vec3::Zero());
 }

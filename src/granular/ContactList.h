@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/Types.h"
+#include "granular/Wall.h"
 
 #include <cstdint>
 #include <vector>
@@ -14,6 +15,7 @@ namespace grit
 struct ContactList
 {
     int historySize = 0;
+    bool keepGeometry = false; ///< a wall-contact list (keeps `geometry` and `present`)
     std::vector<std::uint64_t> key;
     std::vector<Real> history; ///< historySize values per contact (model-defined)
     // Results of the last force evaluation, per contact.
@@ -29,6 +31,10 @@ struct ContactList
     };
     std::vector<Result> result;
     std::vector<Vec3> point; ///< contact point, world, m (wall contacts only)
+    /// Wall contacts only: the geometry of the last evaluation (carried over a rebuild, so a slot
+    /// keeps following the same contact direction) and whether the slot holds a contact now.
+    std::vector<WallContactGeometry> geometry;
+    std::vector<std::uint8_t> present;
     std::vector<std::uint8_t> touching;
 
     std::size_t Size() const { return key.size(); }

@@ -46,4 +46,14 @@ inline std::uint32_t KeySecond(std::uint64_t k)
     return std::uint32_t(k & 0xffffffffu);
 }
 
+/// Wall contacts: side j packs the wall index (24 bits) and a contact slot (8 bits), so a sphere can
+/// hold several distinct contacts with one wall (a mesh corner).
+constexpr int kMaxWallSlots = 8;
+inline std::uint64_t WallKey(std::uint32_t sphere, std::uint32_t wall, std::uint32_t slot)
+{
+    return PairKey(sphere, (wall << 8) | slot);
+}
+inline std::uint32_t KeyWall(std::uint64_t k) { return KeySecond(k) >> 8; }
+inline std::uint32_t KeySlot(std::uint64_t k) { return KeySecond(k) & 0xffu; }
+
 } // namespace grit

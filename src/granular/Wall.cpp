@@ -15,16 +15,20 @@ PlaneWall::PlaneWall(const Vec3& point, const Vec3& normal, MaterialId mat, cons
     material = mat;
 }
 
-bool PlaneWall::Query(const Vec3& c, Real r, Real margin, WallContactGeometry& out) const
+int PlaneWall::Query(const Vec3& c, Real r, Real margin, WallContactGeometry* out, int capacity) const
 {
     const Real dist = mNormal.dot(c - mPoint);
     // Spheres behind the plane (centre on the far side) are not its concern.
-    if (dist < 0 || dist > r + margin) return false;
-    out.overlap = r - dist;
-    out.normal = mNormal;
-    out.point = c - dist * mNormal;
-    out.velocity = mVelocity;
-    return true;
+    if (dist < 0 || dist > r + margin)
+        return 0;
+    if (capacity > 0)
+    {
+        out->overlap = r - dist;
+        out->normal = mNormal;
+        out->point = c - dist * mNormal;
+        out->velocity = mVelocity;
+    }
+    return 1;
 }
 
 std::vector<std::unique_ptr<Wall>> MakeBoxWalls(const Vec3& lo, const Vec3& hi, MaterialId mat,

@@ -18,14 +18,20 @@ struct WallContactGeometry
     Vec3 velocity = Vec3::Zero(); ///< wall surface velocity at the point, m/s
 };
 
-/// A wall. Triangle-mesh walls (coupled rigid bodies) implement the same interface later.
+/// A wall: analytic planes here, triangle meshes of rigid bodies in src/coupling.
 class Wall
 {
 public:
     virtual ~Wall() = default;
-    /// Geometry of the contact of a sphere (centre `c`, radius `r`, m) with this wall; returns false
-    /// when the surface is farther than r + `margin` (m).
-    virtual bool Query(const Vec3& c, Real r, Real margin, WallContactGeometry& out) const = 0;
+    /// Contacts of a sphere (centre `c`, radius `r`, m) with this wall whose surface is within
+    /// r + `margin` (m): one per distinct contact direction (a flat region, or an edge or vertex
+    /// shared by several faces, gives one). Writes at most `capacity` to `out` and returns how many
+    /// there are.
+    virtual int Query(const Vec3& c, Real r, Real margin, WallContactGeometry* out, int capacity) const = 0;
+    /// Largest distance (m) any point of the surface has moved since the last ResetMotion(); the
+    /// neighbour lists are rebuilt when it eats up the skin.
+    virtual Real Motion() const { return 0; }
+    virtual void ResetMotion() {}
     MaterialId material = 0;
 };
 
@@ -36,7 +42,7 @@ class PlaneWall : public Wall
 {
 public:
     PlaneWall(const Vec3& point, const Vec3& normal, MaterialId mat, const Vec3& velocity = Vec3::Zero());
-    bool Query(const Vec3& c, Real r, Real margin, WallContactGeometry& out) const override;
+    int Query(const Vec3& c, Real r, Real margin, WallContactGeometry* out, int capacity) const override;
     const Vec3& Point() const { return mPoint; }
     const Vec3& Normal() const { return mNormal; }
 

@@ -66,6 +66,7 @@ void GranularWorld::SetContactModel(std::unique_ptr<ContactModel> model)
     mPairs = ContactList();
     mWallContacts = ContactList();
     mPairs.historySize = mWallContacts.historySize = mModel->HistorySize();
+    mWallContacts.keepGeometry = true;
     mDirty = true;
 }
 
@@ -149,22 +150,42 @@ void GranularWorld::Rebuild()
     mGrid.BuildPairs(P.spherePosition, P.sphereRadius, P.sphereOwner, mSettings.domain, margin, keys);
     mPairs.Rebuild(keys);
 
-    // Wall candidates: per-thread contiguous sphere blocks joined in order keep the list sorted.
+    // Wall candidates: per-thread contiguous sphere blocks joined in order keep the list sorted. A
+    // sphere gets as many slots with a wall as it has distinct contacts there, and never fewer than
+    // the slots that carried force so far (a slot's history follows its contact direction).
     const std::size_t ns = P.SphereCount();
     std::vector<std::vector<std::uint64_t>> blocks(omp_get_max_threads());
+    const ContactList& old = mWallContacts;
 #pragma omp parallel if (ns >= kParallelMin)
     {
         const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-        WallContactGeometry g;
+        WallContactGeometry g[kMaxWallSlots];
         for (std::size_t s = ns * t / nt; s < ns * (t + 1) / nt; ++s)
             for (std::size_t w = 0; w < mWalls.size(); ++w)
-                if (mWalls[w]->Query(P.spherePosition[s], P.sphereRadius[s], margin, g))
-                    blocks[t].push_back(PairKey(std::uint32_t(s), std::uint32_t(w)));
+            {
+                int slots = std::min(mWalls[w]->Query(P.spherePosition[s], P.sphereRadius[s], margin, g, kMaxWallSlots),
+                                     kMaxWallSlots);
+                const std::uint64_t first = WallKey(std::uint32_t(s), std::uint32_t(w), 0);
+                for (auto it = std::lower_bound(old.key.begin(), old.key.end(), first);
+                     it != old.key.end() && (*it >> 8) == (first >> 8); ++it)
+                    if (old.touching[std::size_t(it - old.key.begin())])
+                        slots = std::max(slots, int(KeySlot(*it)) + 1);
+                for (int q = 0; q < slots; ++q)
+                    blocks[t].push_back(WallKey(std::uint32_t(s), std::uint32_t(w), std::uint32_t(q)));
+            }
     }
     keys.clear();
     for (const auto& b : blocks)
         keys.insert(keys.end(), b.begin(), b.end());
     mWallContacts.Rebuild(keys);
+    mWallGroupStart.clear();
+    for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
+        if (k == 0 || (mWallContacts.key[k] >> 8) != (mWallContacts.key[k - 1] >> 8))
+            mWallGroupStart.push_back(std::uint32_t(k));
+    mWallGroupStart.push_back(std::uint32_t(mWallContacts.Size()));
+    for (auto& w : mWalls)
+        w->ResetMotion();
+    mWallOverflow = false;
 
     // Reduction index: per sphere, where its side-i contacts start in the sorted lists; per clump,
     // the contacts where it is side j, in contact order.
@@ -377,8 +398,67 @@ template <int kHistory> void GranularWorld::PairForces()
     }
 }
 
+void GranularWorld::UpdateWallGeometry()
+{
+    const std::vector<SphereKinematics>& K = mParticles.sphereKinematics;
+    ContactList& C = mWallContacts;
+    const std::size_t groups = mWallGroupStart.empty() ? 0 : mWallGroupStart.size() - 1;
+    bool overflow = false;
+    // One (sphere, wall) group at a time: ask the wall for its contacts, then give each slot the
+    // contact whose direction continues the slot's last one (so history follows a contact sliding
+    // onto a neighbouring triangle), and new contacts to free slots.
+#pragma omp parallel for schedule(static) reduction(|| : overflow) if (groups >= kParallelMin)
+    for (std::size_t g = 0; g < groups; ++g)
+    {
+        const std::uint32_t k0 = mWallGroupStart[g], k1 = mWallGroupStart[g + 1];
+        const SphereKinematics& A = K[KeyFirst(C.key[k0])];
+        WallContactGeometry found[kMaxWallSlots];
+        const int n = std::min(mWalls[KeyWall(C.key[k0])]->Query(A.x, A.r, mRange, found, kMaxWallSlots), kMaxWallSlots);
+        bool taken[kMaxWallSlots] = {};
+        int assigned[kMaxWallSlots];
+        for (std::uint32_t k = k0; k < k1; ++k)
+        {
+            int best = -1;
+            Real bestDot = 0.5; // at most 60 degrees between steps
+            if (C.touching[k])
+                for (int j = 0; j < n; ++j)
+                    if (!taken[j] && found[j].normal.dot(C.geometry[k].normal) > bestDot)
+                    {
+                        best = j;
+                        bestDot = found[j].normal.dot(C.geometry[k].normal);
+                    }
+            if (best >= 0)
+                taken[best] = true;
+            assigned[k - k0] = best;
+        }
+        for (int j = 0; j < n; ++j)
+        {
+            if (taken[j])
+                continue;
+            std::uint32_t k = k0;
+            while (k < k1 && (assigned[k - k0] >= 0 || C.touching[k]))
+                ++k;
+            if (k == k1)
+            {
+                overflow = true; // more contacts than slots: the next step rebuilds
+                continue;
+            }
+            assigned[k - k0] = j;
+            taken[j] = true;
+        }
+        for (std::uint32_t k = k0; k < k1; ++k)
+        {
+            C.present[k] = assigned[k - k0] >= 0;
+            if (C.present[k])
+                C.geometry[k] = found[assigned[k - k0]];
+        }
+    }
+    mWallOverflow = mWallOverflow || overflow;
+}
+
 void GranularWorld::ComputeWallForces()
 {
+    UpdateWallGeometry();
     const std::vector<SphereKinematics>& K = mParticles.sphereKinematics;
     const ParticleStore& P = mParticles;
     const std::size_t n = mWallContacts.Size();
@@ -387,7 +467,6 @@ void GranularWorld::ComputeWallForces()
 #pragma omp parallel if (chunks > 1)
     {
         Chunk ch;
-        WallContactGeometry g;
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < chunks; ++c)
         {
@@ -396,12 +475,13 @@ void GranularWorld::ComputeWallForces()
             {
                 const std::size_t q = k - b;
                 const SphereKinematics& A = K[KeyFirst(mWallContacts.key[k])];
-                const Wall& wall = *mWalls[KeySecond(mWallContacts.key[k])];
-                if (!wall.Query(A.x, A.r, mRange, g))
+                const Wall& wall = *mWalls[KeyWall(mWallContacts.key[k])];
+                if (!mWallContacts.present[k])
                 {
                     ch.SetFar(q);
                     continue;
                 }
+                const WallContactGeometry& g = mWallContacts.geometry[k];
                 const Real li = A.r - 0.5 * g.overlap;
                 ch.leverI[q] = li;
                 mWallContacts.point[k] = A.x - li * g.normal;
@@ -524,8 +604,23 @@ Vec3 GranularWorld::WallForce(std::size_t w) const
 {
     Vec3 f = Vec3::Zero();
     for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
-        if (KeySecond(mWallContacts.key[k]) == w) f -= mWallContacts.result[k].force;
+        if (KeyWall(mWallContacts.key[k]) == w)
+            f -= mWallContacts.result[k].force;
     return f;
+}
+
+void GranularWorld::WallWrench(std::size_t w, const Vec3& about, Vec3& force, Vec3& torque) const
+{
+    force.setZero();
+    torque.setZero();
+    // Contact order is fixed, so the sum is the same for any thread count.
+    for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
+        if (KeyWall(mWallContacts.key[k]) == w && mWallContacts.touching[k])
+        {
+            const Vec3 f = -mWallContacts.result[k].force;
+            force += f;
+            torque += (mWallContacts.point[k] - about).cross(f);
+        }
 }
 
 std::uint64_t GranularWorld::StateHash() const

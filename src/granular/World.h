@@ -77,6 +77,9 @@ public:
     std::size_t TouchingWallCount() const { return mWallContacts.TouchingCount(); }
     /// Force the particles exert on wall k, N (fixed-order sum).
     Vec3 WallForce(std::size_t k) const;
+    /// Force (N) and torque about point `about` (N m) the particles exert on wall k.
+    void WallWrench(std::size_t k, const Vec3& about, Vec3& force, Vec3& torque) const;
+    std::size_t WallCount() const { return mWalls.size(); }
     /// FNV-1a hash of positions, orientations, velocities and angular momenta.
     std::uint64_t StateHash() const;
     const ContactList& PairContacts() const { return mPairs; }
@@ -97,6 +100,7 @@ private:
     void ComputePairForces();
     template <int kHistory> void PairForces();
     void ComputeWallForces();
+    void UpdateWallGeometry();
     void Reduce();
 
     WorldSettings mSettings;
@@ -109,6 +113,8 @@ private:
     ContactList mPairs, mWallContacts;
     // Reduction index (see Reduce): side-i ranges per sphere, side-j contacts per clump.
     std::vector<std::uint32_t> mSpherePairStart, mSphereWallStart, mSideJStart, mSideJEntries;
+    std::vector<std::uint32_t> mWallGroupStart; // first contact of each (sphere, wall) group
+    bool mWallOverflow = false;                 // a wall found more contacts than slots
     std::vector<Vec3> mReference; // sphere positions at the last rebuild
     Real mDt = 0, mTime = 0, mSkin = 0, mRange = 0;
     std::uint64_t mStep = 0;
