@@ -24,6 +24,7 @@ endif()
 add_subdirectory(src/core)
 add_subdirectory(src/granular)
 add_subdirectory(src/rigid)
+add_subdirectory(src/coupling)
 add_subdirectory(plugins)
 add_subdirectory(src/app)
 

@@ -53,7 +53,13 @@ inline std::uint64_t WallKey(std::uint32_t sphere, std::uint32_t wall, std::uint
 {
     return PairKey(sphere, (wall << 8) | slot);
 }
-inline std::uint32_t KeyWall(std::uint64_t k) { return KeySecond(k) >> 8; }
-inline std::uint32_t KeySlot(std::uint64_t k) { return KeySecond(k) & 0xffu; }
+inline std::uint32_t KeyWall(std::uint64_t k)
+{
+    return KeySecond(k) >> 8;
+}
+inline std::uint32_t KeySlot(std::uint64_t k)
+{
+    return KeySecond(k) & 0xffu;
+}
 
 } // namespace grit

@@ -19,8 +19,7 @@ int PlaneWall::Query(const Vec3& c, Real r, Real margin, WallContactGeometry* ou
 {
     const Real dist = mNormal.dot(c - mPoint);
     // Spheres behind the plane (centre on the far side) are not its concern.
-    if (dist < 0 || dist > r + margin)
-        return 0;
+    if (dist < 0 || dist > r + margin) return 0;
     if (capacity > 0)
     {
         out->overlap = r - dist;

@@ -163,8 +163,9 @@ void GranularWorld::Rebuild()
         for (std::size_t s = ns * t / nt; s < ns * (t + 1) / nt; ++s)
             for (std::size_t w = 0; w < mWalls.size(); ++w)
             {
-                int slots = std::min(mWalls[w]->Query(P.spherePosition[s], P.sphereRadius[s], margin, g, kMaxWallSlots),
-                                     kMaxWallSlots);
+                int slots = std::min(
+                    mWalls[w]->Query(P.spherePosition[s], P.sphereRadius[s], margin, g, kMaxWallSlots),
+                    kMaxWallSlots);
                 const std::uint64_t first = WallKey(std::uint32_t(s), std::uint32_t(w), 0);
                 for (auto it = std::lower_bound(old.key.begin(), old.key.end(), first);
                      it != old.key.end() && (*it >> 8) == (first >> 8); ++it)
@@ -413,7 +414,8 @@ void GranularWorld::UpdateWallGeometry()
         const std::uint32_t k0 = mWallGroupStart[g], k1 = mWallGroupStart[g + 1];
         const SphereKinematics& A = K[KeyFirst(C.key[k0])];
         WallContactGeometry found[kMaxWallSlots];
-        const int n = std::min(mWalls[KeyWall(C.key[k0])]->Query(A.x, A.r, mRange, found, kMaxWallSlots), kMaxWallSlots);
+        const int n = std::min(mWalls[KeyWall(C.key[k0])]->Query(A.x, A.r, mRange, found, kMaxWallSlots),
+                               kMaxWallSlots);
         bool taken[kMaxWallSlots] = {};
         int assigned[kMaxWallSlots];
         for (std::uint32_t k = k0; k < k1; ++k)
@@ -427,14 +429,12 @@ void GranularWorld::UpdateWallGeometry()
                         best = j;
                         bestDot = found[j].normal.dot(C.geometry[k].normal);
                     }
-            if (best >= 0)
-                taken[best] = true;
+            if (best >= 0) taken[best] = true;
             assigned[k - k0] = best;
         }
         for (int j = 0; j < n; ++j)
         {
-            if (taken[j])
-                continue;
+            if (taken[j]) continue;
             std::uint32_t k = k0;
             while (k < k1 && (assigned[k - k0] >= 0 || C.touching[k]))
                 ++k;
@@ -449,8 +449,7 @@ void GranularWorld::UpdateWallGeometry()
         for (std::uint32_t k = k0; k < k1; ++k)
         {
             C.present[k] = assigned[k - k0] >= 0;
-            if (C.present[k])
-                C.geometry[k] = found[assigned[k - k0]];
+            if (C.present[k]) C.geometry[k] = found[assigned[k - k0]];
         }
     }
     mWallOverflow = mWallOverflow || overflow;
@@ -604,8 +603,7 @@ Vec3 GranularWorld::WallForce(std::size_t w) const
 {
     Vec3 f = Vec3::Zero();
     for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
-        if (KeyWall(mWallContacts.key[k]) == w)
-            f -= mWallContacts.result[k].force;
+        if (KeyWall(mWallContacts.key[k]) == w) f -= mWallContacts.result[k].force;
     return f;
 }
 

@@ -115,7 +115,7 @@ private:
     std::vector<std::uint32_t> mSpherePairStart, mSphereWallStart, mSideJStart, mSideJEntries;
     std::vector<std::uint32_t> mWallGroupStart; // first contact of each (sphere, wall) group
     bool mWallOverflow = false;                 // a wall found more contacts than slots
-    std::vector<Vec3> mReference; // sphere positions at the last rebuild
+    std::vector<Vec3> mReference;               // sphere positions at the last rebuild
     Real mDt = 0, mTime = 0, mSkin = 0, mRange = 0;
     std::uint64_t mStep = 0;
     std::size_t mRebuilds = 0, mStepsSinceRebuild = 0;
