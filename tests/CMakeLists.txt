@@ -15,6 +15,7 @@ add_executable(grit_tests
   unit/granular/TestMaterial.cpp
   unit/granular/TestPluginLoading.cpp
   unit/rigid/TestMeshImport.cpp
+  unit/rigid/TestRigidWorld.cpp
   unit/coupling/TestMeshWall.cpp
 )
 target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,77 @@
+// The rigid-body side of grit: a Bullet dynamics world that grit steps, its bodies and the wheel rig.
+// Bullet (single precision here) is used only in src/rigid; the rest of grit sees handles and Eigen.
+#pragma once
+
+#include "core/Types.h"
+
+#include <memory>
+#include <vector>
+
+namespace grit
+{
+
+/// Handle of a body in a RigidWorld.
+using BodyHandle = std::uint32_t;
+
+/// How a body moves.
+enum class BodyMotion
+{
+    Dynamic,   ///< integrated by Bullet under gravity, joints and external wrenches
+    Kinematic, ///< moved by grit (SetKinematicState); pushes dynamic bodies through joints
+    Static     ///< never moves
+};
+
+struct RigidBodyDesc
+{
+    BodyMotion motion = BodyMotion::Dynamic;
+    Real mass = 0;                       ///< kg (dynamic bodies)
+    Vec3 inertia = Vec3::Zero();         ///< principal moments about the COM in body axes, kg m^2
+    Vec3 position = Vec3::Zero();        ///< COM, m
+    Quat orientation = Quat::Identity(); ///< body -> world
+    Vec3 velocity = Vec3::Zero();        ///< m/s
+    Vec3 angularVelocity = Vec3::Zero(); ///< rad/s, world
+};
+
+/// Bullet world with no collision shapes between grit's bodies unless asked: soil forces enter only
+/// as external wrenches (SetExternalWrench), never through Bullet's contact solver.
+class RigidWorld
+{
+public:
+    explicit RigidWorld(const Vec3& gravity);
+    ~RigidWorld();
+    RigidWorld(const RigidWorld&) = delete;
+    RigidWorld& operator=(const RigidWorld&) = delete;
+
+    BodyHandle AddBody(const RigidBodyDesc& desc);
+    /// Force (N) through the COM and torque (N m, world) applied during the next Step only.
+    void SetExternalWrench(BodyHandle b, const Vec3& force, const Vec3& torque);
+    /// Places a kinematic body (position m, orientation, velocities m/s and rad/s) for the next Step.
+    void SetKinematicState(BodyHandle b, const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w);
+    /// Advances by dt (s) in one Bullet substep.
+    void Step(Real dt);
+
+    Vec3 Position(BodyHandle b) const;
+    Quat Orientation(BodyHandle b) const;
+    Vec3 Velocity(BodyHandle b) const;
+    Vec3 AngularVelocity(BodyHandle b) const;
+    Real Mass(BodyHandle b) const;
+    std::size_t BodyCount() const;
+
+    /// Joins `wheel` to `carriage` by a vertical slider (z free, or driven when `drivenSlider`) and a
+    /// revolute joint about the carriage's y axis driven at `omega` (rad/s) by a motor of at most
+    /// `maxTorque` (N m). All other relative motion is locked. Returns the joint index.
+    std::size_t AddWheelJoint(BodyHandle carriage, BodyHandle wheel, Real omega, Real maxTorque);
+    /// Sets the wheel joint's motor speed (rad/s).
+    void SetWheelSpeed(std::size_t joint, Real omega);
+    /// Drives the slider: target relative z velocity (m/s, negative lowers the wheel) with at most
+    /// `maxForce` (N); maxForce = 0 frees it again.
+    void SetSliderDrive(std::size_t joint, Real velocity, Real maxForce);
+    /// Torque (N m) the joint applied to the wheel about the axle in the last Step (the motor's).
+    Real MotorTorque(std::size_t joint) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> mImpl;
+};
+
+} // namespace grit

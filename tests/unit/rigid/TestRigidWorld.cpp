@@ -1,0 +1,75 @@
+// The Bullet side: free fall, kinematic carriage, and the wheel rig's slider and driven revolute joint.
+#include "rigid/RigidWorld.h"
+
+#include <catch2/catch.hpp>
+
+using namespace grit;
+
+namespace
+{
+// The paper's wheel: 99.93 kg (980.33 N), a solid cylinder's inertia for D = 0.5349 m, W = 0.1699 m.
+RigidBodyDesc Wheel(const Vec3& x)
+{
+    const Real m = 99.93, r = 0.5349 / 2, w = 0.1699;
+    RigidBodyDesc d;
+    d.mass = m;
+    d.inertia = Vec3(m * (3 * r * r + w * w) / 12, m * r * r / 2, m * (3 * r * r + w * w) / 12);
+    d.position = x;
+    return d;
+}
+} // namespace
+
+TEST_CASE("A free body falls at g; a wrench accelerates it by F/m", "[rigid]")
+{
+    const Real dt = GENERATE(1e-4, 1e-3);
+    RigidWorld w(Vec3(0, 0, -9.81));
+    const BodyHandle b = w.AddBody(Wheel(Vec3(0, 0, 1)));
+    const int n = int(0.5 / dt);
+    for (int k = 0; k < n; ++k)
+        w.Step(dt);
+    const Real t = n * dt;
+    CHECK(w.Velocity(b).z() == Approx(-9.81 * t).epsilon(1e-4));
+    // Bullet integrates by symplectic Euler: the drop is g t^2 / 2 + g t dt / 2.
+    CHECK(1 - w.Position(b).z() == Approx(0.5 * 9.81 * t * (t + dt)).epsilon(1e-4)); // single precision
+    w.SetExternalWrench(b, Vec3(99.93 * 2.0, 0, 99.93 * 9.81), Vec3::Zero());
+    const Vec3 v0 = w.Velocity(b);
+    w.Step(dt);
+    CHECK((w.Velocity(b) - v0).x() == Approx(2.0 * dt).epsilon(1e-4));
+    CHECK((w.Velocity(b) - v0).z() == Approx(0.0).margin(1e-6));
+}
+
+TEST_CASE("Wheel rig: slider free in z, locked in x and y to the moving carriage, axle driven at omega",
+          "[rigid]")
+{
+    const Real dt = 2e-4, omega = 0.36493, v = 0.1;
+    RigidWorld w(Vec3(0, 0, -9.81));
+    RigidBodyDesc c;
+    c.motion = BodyMotion::Kinematic;
+    c.position = Vec3(-1.3, 0, 0.5);
+    const BodyHandle carriage = w.AddBody(c);
+    const BodyHandle wheel = w.AddBody(Wheel(Vec3(-1.3, 0, 0.5)));
+    const std::size_t j = w.AddWheelJoint(carriage, wheel, omega, 1e5);
+    const int n = int(0.4 / dt);
+    for (int k = 1; k <= n; ++k)
+    {
+        const Real t = k * dt;
+        w.SetKinematicState(carriage, Vec3(-1.3 + v * t, 0, 0.5), Quat::Identity(), Vec3(v, 0, 0),
+                            Vec3::Zero());
+        w.Step(dt);
+    }
+    const Real t = n * dt;
+    CHECK(w.Position(wheel).x() == Approx(-1.3 + v * t).epsilon(1e-4));
+    CHECK(std::abs(w.Position(wheel).y()) < 1e-5);
+    // Free sinkage: it falls at g along the slider.
+    CHECK(w.Velocity(wheel).z() == Approx(-9.81 * t).epsilon(1e-3));
+    CHECK(w.AngularVelocity(wheel).y() == Approx(omega).epsilon(1e-3));
+    CHECK(std::abs(w.AngularVelocity(wheel).x()) < 1e-4);
+    // Under a resisting torque the motor holds omega within 1 % and reports the torque it gives.
+    for (int k = 0; k < 2000; ++k)
+    {
+        w.SetExternalWrench(wheel, Vec3(0, 0, 99.93 * 9.81), Vec3(0, -150, 0));
+        w.Step(dt);
+    }
+    CHECK(w.AngularVelocity(wheel).y() == Approx(omega).epsilon(0.01));
+    CHECK(w.MotorTorque(j) == Approx(150).epsilon(0.02));
+}
