@@ -17,6 +17,7 @@ add_executable(grit_tests
   unit/rigid/TestMeshImport.cpp
   unit/rigid/TestRigidWorld.cpp
   unit/coupling/TestMeshWall.cpp
+  unit/coupling/TestWheelRig.cpp
 )
 target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_tests PRIVATE grit_plugins grit_rigid grit_coupling Catch2::Catch2)

@@ -1,0 +1,118 @@
+// The coupled wheel rig on a small bed: static load balance and the traction sign conventions.
+#include "BuiltinPlugins.h"
+#include "core/Log.h"
+#include "coupling/WheelRig.h"
+#include "granular/BedFill.h"
+#include "granular/Gemm.h"
+#include "rigid/MeshImport.h"
+
+#include <catch2/catch.hpp>
+
+using namespace grit;
+
+namespace
+{
+struct Bed
+{
+    std::unique_ptr<GranularWorld> soil;
+    GemmIds ids;
+    Real surface = 0; // m
+};
+
+// A settled bed of GEMM 1311 spheres (r = 9.5 mm) in a box of planes, length L along x.
+Bed MakeBed(Real L)
+{
+    Bed b;
+    WorldSettings ws;
+    b.soil = std::make_unique<GranularWorld>(ws);
+    b.ids = AddGemm(b.soil->Materials(), "1311");
+    const TemplateId t = b.soil->AddTemplate(ClumpTemplate("s", {{Vec3::Zero(), 0.0095}}));
+    const Vec3 lo(-L / 2, -0.13, 0), hi(L / 2, 0.13, 0.12);
+    for (auto& w : MakeBoxWalls(lo, Vec3(hi.x(), hi.y(), 1.0), b.ids.geometry, false))
+        b.soil->AddWall(std::move(w));
+    LatticeFill f;
+    f.lo = lo;
+    f.hi = hi;
+    f.count = 100000;
+    f.templateId = t;
+    f.material = b.ids.particle;
+    f.scale = {0.05, 0.9, 1.1};
+    FillLattice(*b.soil, f);
+    b.soil->SetContactModel(MakeBuiltinRegistry().Create("hertz_mindlin", {}));
+    b.soil->SetTimeStepFraction(0.2);
+    b.soil->Step(std::size_t(0.35 / b.soil->TimeStep()));
+    const auto& P = b.soil->Particles();
+    Real top = 0;
+    for (std::size_t s = 0; s < P.SphereCount(); ++s)
+        top = std::max(top, P.spherePosition[s].z() + P.sphereRadius[s]);
+    b.surface = top;
+    b.soil->SetTimeStep(2.07e-5); // the paper's step
+    return b;
+}
+
+TriangleMesh WheelMesh()
+{
+    return LoadMesh(GRIT_SOURCE_DIR "/meshes/wheel_smooth.obj");
+}
+} // namespace
+
+TEST_CASE("The wheel resting on a small bed with the slider free carries its weight, 980.33 N", "[wheel]")
+{
+    Bed bed = MakeBed(0.5);
+    RigidWorld rigid(Vec3(0, 0, -9.81));
+    WheelRigSettings s;
+    s.omega = 0; // at rest
+    s.start = Vec3(0, 0, bed.surface + s.radius + 0.002);
+    WheelRig rig(*bed.soil, rigid, WheelMesh(), bed.ids.geometry, s);
+    REQUIRE(rigid.Mass(rig.Wheel()) * 9.81 == Approx(980.33).epsilon(1e-4));
+    Real sum = 0;
+    int n = 0;
+    const int steps = int(0.4 / bed.soil->TimeStep());
+    for (int k = 0; k < steps; ++k)
+    {
+        rig.Step();
+        if (k > steps * 3 / 4)
+        {
+            sum += rig.Last().verticalForce;
+            ++n;
+        }
+    }
+    const Real mean = sum / n;
+    INFO("sinkage below the first surface: " << bed.surface - rig.Last().lowestPoint << " m");
+    CHECK(mean == Approx(980.33).epsilon(0.01));
+    CHECK(std::abs(rig.Last().netTraction) < 0.05 * 980.33);
+}
+
+TEST_CASE("Driven at positive slip, gross traction is positive and net traction is below it", "[wheel]")
+{
+    Bed bed = MakeBed(0.9);
+    RigidWorld rigid(Vec3(0, 0, -9.81));
+    WheelRigSettings s;
+    s.slip = 0.3;
+    s.omega = 2.0; // faster than the paper's, to travel in a short test
+    s.rampTime = 0.05;
+    s.start = Vec3(-0.15, 0, bed.surface + s.radius + 0.002);
+    WheelRig rig(*bed.soil, rigid, WheelMesh(), bed.ids.geometry, s);
+    Real gross = 0, net = 0, slip = 0;
+    int n = 0;
+    const int steps = int(0.35 / bed.soil->TimeStep());
+    for (int k = 0; k < steps; ++k)
+    {
+        rig.Step();
+        if (k > steps / 2)
+        {
+            gross += rig.Last().grossTraction;
+            net += rig.Last().netTraction;
+            slip += rig.Last().slip;
+            ++n;
+        }
+    }
+    gross /= n;
+    net /= n;
+    slip /= n;
+    INFO("gross " << gross << " N, net " << net << " N, slip " << slip);
+    CHECK(gross > 0);
+    CHECK(net < gross);
+    CHECK(slip == Approx(0.3).margin(0.02));
+    CHECK(rig.Last().forwardPosition > -0.15 + 0.05);
+}
