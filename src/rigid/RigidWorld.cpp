@@ -213,7 +213,7 @@ void RigidWorld::SetSliderDrive(std::size_t joint, Real velocity, Real maxForce)
     Require(joint < mImpl->joints.size(), "rigid world: unknown joint ", joint);
     auto& j = *mImpl->joints[joint];
     j.enableMotor(2, maxForce > 0);
-    j.setTargetVelocity(2, btScalar(velocity));
+    j.setTargetVelocity(2, btScalar(-velocity)); // Bullet's sign, as for the axle motor
     j.setMaxMotorForce(2, btScalar(maxForce));
 }
 

@@ -116,3 +116,27 @@ TEST_CASE("Driven at positive slip, gross traction is positive and net traction 
     CHECK(slip == Approx(0.3).margin(0.02));
     CHECK(rig.Last().forwardPosition > -0.15 + 0.05);
 }
+
+TEST_CASE("Prescribed sinkage: the slider lowers the wheel at the set speed, then holds the height", "[wheel]")
+{
+    GranularWorld soil;
+    const GemmIds ids = AddGemm(soil.Materials(), "1311");
+    soil.SetContactModel(MakeBuiltinRegistry().Create("hertz_mindlin", {}));
+    soil.SetTimeStep(1e-3);
+    RigidWorld rigid(Vec3(0, 0, -9.81));
+    WheelRigSettings s;
+    s.start = Vec3(0, 0, 1.0);
+    s.lowerSpeed = 0.1;
+    s.holdHeight = 0.9;
+    WheelRig rig(soil, rigid, WheelMesh(), ids.geometry, s);
+    for (int k = 0; k < 500; ++k)
+        rig.Step();
+    // Lowering: 0.5 s at 0.1 m/s.
+    CHECK(rig.Last().axleHeight == Approx(0.95).margin(0.002));
+    for (int k = 0; k < 1500; ++k)
+        rig.Step();
+    CHECK(rig.Last().axleHeight == Approx(0.9).margin(0.002));
+    CHECK(std::abs(rigid.Velocity(rig.Wheel()).z()) < 1e-3);
+    // The wheel follows the carriage (v = omega r) through the joint, a few steps behind.
+    CHECK(rig.Last().forwardPosition == Approx(s.omega * s.radius * 2.0).epsilon(3e-3));
+}
