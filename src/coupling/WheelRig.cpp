@@ -8,12 +8,11 @@ namespace grit
 {
 
 WheelRig::WheelRig(GranularWorld& soil, RigidWorld& rigid, const TriangleMesh& wheelMesh, MaterialId mat,
-                   const WheelRigSettings& s)
-    : mSoil(soil), mRigid(rigid), mS(s)
+                   const WheelRigSettings& s, std::unique_ptr<WheelDriver> driver)
+    : mSoil(soil), mRigid(rigid), mS(s), mDriver(std::move(driver))
 {
     Require(s.radius > 0 && s.width > 0 && s.mass > 0, "wheel rig: radius, width and mass must be positive");
-    Require(std::isfinite(s.slip) && s.slip < 1, "wheel rig: slip must be a number below 1, got ", s.slip);
-    Require(s.rampTime >= 0 && s.lowerSpeed >= 0, "wheel rig: ramp time and lowering speed must be >= 0");
+    Require(mDriver != nullptr, "wheel rig: a driver is required");
     Require(soil.TimeStep() > 0, "wheel rig: set the granular time step first");
     RigidBodyDesc c;
     c.motion = BodyMotion::Kinematic;
@@ -27,19 +26,13 @@ WheelRig::WheelRig(GranularWorld& soil, RigidWorld& rigid, const TriangleMesh& w
         Vec3(s.mass * (3 * r * r + W * W) / 12, s.mass * r * r / 2, s.mass * (3 * r * r + W * W) / 12);
     w.position = s.start;
     mWheel = rigid.AddBody(w);
-    mJoint = rigid.AddWheelJoint(mCarriage, mWheel, Ramp(0) * s.omega, s.maxMotorTorque);
-    if (s.lowerSpeed > 0) rigid.SetSliderDrive(mJoint, -s.lowerSpeed, s.maxSliderForce);
+    mJoint = rigid.AddWheelJoint(mCarriage, mWheel, 0.0, s.maxMotorTorque);
     auto mesh = std::make_unique<MeshWall>(wheelMesh, mat);
     mMesh = mesh.get();
     mMesh->SetPose(s.start, Quat::Identity());
     mMesh->ResetMotion();
     mWall = soil.AddWall(std::move(mesh));
     mCarriageX = s.start.x();
-}
-
-Real WheelRig::Ramp(Real t) const
-{
-    return mS.rampTime > 0 ? std::min(1.0, t / mS.rampTime) : 1.0;
 }
 
 void WheelRig::SyncMesh()
@@ -58,20 +51,15 @@ void WheelRig::Step()
     mSoil.WallWrench(mWall, centre, F, T);
     mRigid.SetExternalWrench(mWheel, F, T);
 
-    // Carriage at v = omega r (1 - i) (Eq. 14), ramped with omega.
+    // The driver commands the step that ends at t + dt.
+    const WheelCommand cmd = mDriver->Command({mTime, centre.z(), mS.radius});
     mTime += dt;
-    const Real ramp = Ramp(mTime);
-    const Real v = ramp * mS.omega * mS.radius * (1 - mS.slip);
-    mCarriageX += v * dt;
+    mCarriageX += cmd.carriageSpeed * dt;
     const Vec3 carriage(mCarriageX, mS.start.y(), mS.start.z());
-    mRigid.SetKinematicState(mCarriage, carriage, Quat::Identity(), Vec3(v, 0, 0), Vec3::Zero());
-    mRigid.SetWheelSpeed(mJoint, ramp * mS.omega);
-    // Prescribed sinkage: lower at the set speed, then hold at the set height.
-    if (mS.lowerSpeed > 0 && !mHolding && centre.z() <= mS.holdHeight)
-    {
-        mHolding = true;
-        mRigid.SetSliderDrive(mJoint, 0.0, mS.maxSliderForce);
-    }
+    mRigid.SetKinematicState(mCarriage, carriage, Quat::Identity(), Vec3(cmd.carriageSpeed, 0, 0),
+                             Vec3::Zero());
+    mRigid.SetWheelSpeed(mJoint, cmd.omega);
+    mRigid.SetSliderDrive(mJoint, cmd.sliderVelocity, cmd.sliderDriven ? cmd.maxSliderForce : 0.0);
     mRigid.Step(dt);
 
     mLast.time = mTime;

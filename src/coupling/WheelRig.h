@@ -4,27 +4,21 @@
 
 #include "core/TriangleMesh.h"
 #include "coupling/MeshWall.h"
+#include "coupling/WheelDriver.h"
 #include "granular/World.h"
 #include "rigid/RigidWorld.h"
 
 namespace grit
 {
 
+/// The rig itself; what it is told to do comes from its driver (plugins/driver).
 struct WheelRigSettings
 {
     Real radius = 0.5349 / 2;  ///< wheel radius r, m (paper Table 1)
     Real width = 0.1699;       ///< m
     Real mass = 99.93;         ///< kg: weight 980.33 N under 9.81 m/s^2
-    Real omega = 0.36493;      ///< axle speed, rad/s (omega r = 97.6 mm/s)
-    Real slip = 0.0;           ///< prescribed slip i (Eq. 14): carriage speed v = omega r (1 - i)
     Vec3 start = Vec3::Zero(); ///< wheel centre at t = 0, m
-    Real rampTime = 0.0;       ///< omega and v rise linearly over this time, s (0: at once)
     Real maxMotorTorque = 1e5; ///< N m
-    /// Prescribed sinkage mode: lower the wheel at `lowerSpeed` (m/s) until its centre is at
-    /// `holdHeight` (m), then hold it there. lowerSpeed = 0 leaves the slider free (free sinkage).
-    Real lowerSpeed = 0.0;
-    Real holdHeight = 0.0;
-    Real maxSliderForce = 1e5; ///< N
 };
 
 /// What the rig measures each step (paper Eqs. 14-16), SI units.
@@ -45,21 +39,20 @@ struct WheelMeasurements
 ///  1. the wheel's Bullet pose and velocity become the mesh wall's pose;
 ///  2. the granular world steps (contacts see the wheel surface velocity v + w x r);
 ///  3. the soil's force and torque on the wheel (about its centre) become Bullet external loads;
-///  4. the carriage is moved to t + dt and Bullet steps by the same dt.
+///  4. the driver's command moves the carriage to t + dt and sets the motors; Bullet steps by dt.
 class WheelRig
 {
 public:
     /// `wheelMesh` in the wheel's body frame (centre at the origin, axle along y), material `mat`
     /// (the particle-geometry pairs apply). The world's time step must be set.
     WheelRig(GranularWorld& soil, RigidWorld& rigid, const TriangleMesh& wheelMesh, MaterialId mat,
-             const WheelRigSettings& settings);
+             const WheelRigSettings& settings, std::unique_ptr<WheelDriver> driver);
     void Step();
     const WheelMeasurements& Last() const { return mLast; }
     std::size_t WallIndex() const { return mWall; }
     BodyHandle Wheel() const { return mWheel; }
 
 private:
-    Real Ramp(Real t) const;
     void SyncMesh();
 
     GranularWorld& mSoil;
@@ -68,8 +61,8 @@ private:
     MeshWall* mMesh = nullptr;
     std::size_t mWall = 0, mJoint = 0;
     BodyHandle mCarriage = 0, mWheel = 0;
+    std::unique_ptr<WheelDriver> mDriver;
     Real mTime = 0, mCarriageX = 0;
-    bool mHolding = false;
     WheelMeasurements mLast;
 };
 

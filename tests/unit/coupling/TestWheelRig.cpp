@@ -1,4 +1,5 @@
 // The coupled wheel rig on a small bed: static load balance and the traction sign conventions.
+#include "BuiltinDrivers.h"
 #include "BuiltinPlugins.h"
 #include "core/Log.h"
 #include "coupling/WheelRig.h"
@@ -7,6 +8,8 @@
 #include "rigid/MeshImport.h"
 
 #include <catch2/catch.hpp>
+
+#include <map>
 
 using namespace grit;
 
@@ -54,6 +57,11 @@ TriangleMesh WheelMesh()
 {
     return LoadMesh(GRIT_SOURCE_DIR "/meshes/wheel_smooth.obj");
 }
+
+std::unique_ptr<WheelDriver> Driver(const std::map<std::string, std::string>& keys)
+{
+    return MakeBuiltinDriverRegistry().Create("constant_slip", PluginSettings("test", keys));
+}
 } // namespace
 
 TEST_CASE("The wheel resting on a small bed with the slider free carries its weight, 980.33 N", "[wheel]")
@@ -61,9 +69,8 @@ TEST_CASE("The wheel resting on a small bed with the slider free carries its wei
     Bed bed = MakeBed(0.5);
     RigidWorld rigid(Vec3(0, 0, -9.81));
     WheelRigSettings s;
-    s.omega = 0; // at rest
     s.start = Vec3(0, 0, bed.surface + s.radius + 0.002);
-    WheelRig rig(*bed.soil, rigid, WheelMesh(), bed.ids.geometry, s);
+    WheelRig rig(*bed.soil, rigid, WheelMesh(), bed.ids.geometry, s, Driver({{"omega", "0"}, {"slip", "0"}}));
     REQUIRE(rigid.Mass(rig.Wheel()) * 9.81 == Approx(980.33).epsilon(1e-4));
     Real sum = 0;
     int n = 0;
@@ -88,11 +95,10 @@ TEST_CASE("Driven at positive slip, gross traction is positive and net traction 
     Bed bed = MakeBed(0.9);
     RigidWorld rigid(Vec3(0, 0, -9.81));
     WheelRigSettings s;
-    s.slip = 0.3;
-    s.omega = 2.0; // faster than the paper's, to travel in a short test
-    s.rampTime = 0.05;
     s.start = Vec3(-0.15, 0, bed.surface + s.radius + 0.002);
-    WheelRig rig(*bed.soil, rigid, WheelMesh(), bed.ids.geometry, s);
+    // Faster than the paper's 0.36493 rad/s, to travel in a short test.
+    WheelRig rig(*bed.soil, rigid, WheelMesh(), bed.ids.geometry, s,
+                 Driver({{"omega", "2.0"}, {"slip", "0.3"}, {"ramp_time", "0.05"}}));
     Real gross = 0, net = 0, slip = 0;
     int n = 0;
     const int steps = int(0.35 / bed.soil->TimeStep());
@@ -117,7 +123,8 @@ TEST_CASE("Driven at positive slip, gross traction is positive and net traction 
     CHECK(rig.Last().forwardPosition > -0.15 + 0.05);
 }
 
-TEST_CASE("Prescribed sinkage: the slider lowers the wheel at the set speed, then holds the height", "[wheel]")
+TEST_CASE("Prescribed sinkage: the slider lowers the wheel at the set speed, then holds the height",
+          "[wheel]")
 {
     GranularWorld soil;
     const GemmIds ids = AddGemm(soil.Materials(), "1311");
@@ -126,9 +133,10 @@ TEST_CASE("Prescribed sinkage: the slider lowers the wheel at the set speed, the
     RigidWorld rigid(Vec3(0, 0, -9.81));
     WheelRigSettings s;
     s.start = Vec3(0, 0, 1.0);
-    s.lowerSpeed = 0.1;
-    s.holdHeight = 0.9;
-    WheelRig rig(soil, rigid, WheelMesh(), ids.geometry, s);
+    const Real omega = 0.36493;
+    WheelRig rig(
+        soil, rigid, WheelMesh(), ids.geometry, s,
+        Driver({{"omega", "0.36493"}, {"slip", "0"}, {"lower_speed", "0.1"}, {"hold_height", "0.9"}}));
     for (int k = 0; k < 500; ++k)
         rig.Step();
     // Lowering: 0.5 s at 0.1 m/s.
@@ -138,5 +146,30 @@ TEST_CASE("Prescribed sinkage: the slider lowers the wheel at the set speed, the
     CHECK(rig.Last().axleHeight == Approx(0.9).margin(0.002));
     CHECK(std::abs(rigid.Velocity(rig.Wheel()).z()) < 1e-3);
     // The wheel follows the carriage (v = omega r) through the joint, a few steps behind.
-    CHECK(rig.Last().forwardPosition == Approx(s.omega * s.radius * 2.0).epsilon(3e-3));
+    CHECK(rig.Last().forwardPosition == Approx(omega * s.radius * 2.0).epsilon(3e-3));
+}
+
+TEST_CASE("Driver settings are checked: required keys, ranges and unknown keys", "[wheel][plugins]")
+{
+    const DriverRegistry r = MakeBuiltinDriverRegistry();
+    CHECK_THROWS_WITH(r.Create("constant_slip", PluginSettings("s.yaml", {{"slip", "0.1"}})),
+                      Catch::Contains("'omega'"));
+    CHECK_THROWS_WITH(r.Create("constant_slip", PluginSettings("s.yaml", {{"omega", "1"}, {"slip", "1.5"}})),
+                      Catch::Contains("below 1"));
+    CHECK_THROWS_WITH(
+        r.Create("constant_slip",
+                 PluginSettings("s.yaml", {{"omega", "1"}, {"slip", "0"}, {"lower_speed", "0.1"}})),
+        Catch::Contains("'hold_height'"));
+    CHECK_THROWS_WITH(
+        r.Create("constant_slip", PluginSettings("s.yaml", {{"omega", "1"}, {"slip", "0"}, {"spin", "2"}})),
+        Catch::Contains("unknown key 'spin'"));
+    CHECK_THROWS_WITH(r.Create("fast", {}), Catch::Contains("constant_slip"));
+    // v = omega r (1 - i), ramped.
+    auto d =
+        r.Create("constant_slip",
+                 PluginSettings("s.yaml", {{"omega", "0.36493"}, {"slip", "0.548"}, {"ramp_time", "1"}}));
+    const WheelCommand c = d->Command({2.0, 0.3, 0.5349 / 2});
+    CHECK(c.carriageSpeed == Approx(0.04412).epsilon(1e-3)); // 44.12 mm/s at 54.8 % slip
+    CHECK(d->Command({0.5, 0.3, 0.5349 / 2}).omega == Approx(0.5 * 0.36493));
+    CHECK_FALSE(c.sliderDriven);
 }
