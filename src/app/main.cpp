@@ -1,5 +1,6 @@
-// The grit command. Today: `grit settle`, a granular demo that settles a bed of two-sphere clumps.
+// The grit command: `grit settle` (a settling bed) and `grit wheel` (the wheel rig on a small bed).
 #include "BuiltinPlugins.h"
+#include "WheelCommand.h"
 #include "core/Error.h"
 #include "core/Parallel.h"
 #include "granular/BedFill.h"
@@ -21,7 +22,8 @@ namespace
 
 void Usage()
 {
-    std::puts("usage: grit settle [--material NAME] [--count N] [--spheres K] [--threads T] [--time S]\n"
+    std::puts("usage: grit settle|wheel [options]   (grit wheel --help for the rig)\n"
+              "usage: grit settle [--material NAME] [--count N] [--spheres K] [--threads T] [--time S]\n"
               "  Settles up to N clumps (default 2000; the 0.4 x 0.3 x 1.2 m fill lattice holds about 1000)\n"
               "  of K spheres (default 2; r = 9.5 mm, 37.47 % overlap, scale N(1, 0.1) in [0.8, 1.2]) of\n"
               "  GEMM material NAME (default 1311) in an open box under gravity for S seconds of simulated\n"
@@ -96,30 +98,17 @@ int Settle(int argc, char** argv)
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // Surface height: the mean over columns (about 4 cm square) of the highest sphere top in each.
     const auto& P = world.Particles();
-    const int nx = 10, ny = 7;
-    std::vector<Real> columnTop(nx * ny, 0.0);
-    Real mass = 0;
+    Real mass = 0, rms = 0;
     for (std::size_t c = 0; c < P.ClumpCount(); ++c)
         mass += P.mass[c];
-    for (std::size_t s = 0; s < P.SphereCount(); ++s)
-    {
-        const Vec3& x = P.spherePosition[s];
-        const int i = std::clamp(int(x.x() / hi.x() * nx), 0, nx - 1);
-        const int j = std::clamp(int(x.y() / hi.y() * ny), 0, ny - 1);
-        columnTop[j * nx + i] = std::max(columnTop[j * nx + i], x.z() + P.sphereRadius[s]);
-    }
-    Real mean = 0, var = 0;
-    for (Real t : columnTop)
-        mean += t / Real(columnTop.size());
-    for (Real t : columnTop)
-        var += (t - mean) * (t - mean) / Real(columnTop.size());
+    const Real mean = SurfaceHeight(P, lo, hi, 10, 7, &rms);
     std::printf(
         "settled: surface height %.4f m (column tops vary by %.4f m rms), bulk density %.0f kg/m^3\n"
         "         (particle mass / box volume below the surface), %zu contacts, %zu neighbour rebuilds,\n"
         "         %.2f s wall time, %.3e particle-steps/s, state hash %016llx\n",
-        mean, std::sqrt(var), mass / (hi.x() * hi.y() * mean),
-        world.TouchingPairCount() + world.TouchingWallCount(), world.RebuildCount(), wall,
-        double(placed) * steps / wall, static_cast<unsigned long long>(world.StateHash()));
+        mean, rms, mass / (hi.x() * hi.y() * mean), world.TouchingPairCount() + world.TouchingWallCount(),
+        world.RebuildCount(), wall, double(placed) * steps / wall,
+        static_cast<unsigned long long>(world.StateHash()));
     return 0;
 }
 
@@ -135,6 +124,7 @@ int main(int argc, char** argv)
             return argc < 2 ? 2 : 0;
         }
         if (!std::strcmp(argv[1], "settle")) return Settle(argc, argv);
+        if (!std::strcmp(argv[1], "wheel")) return WheelMain(argc, argv);
         std::fprintf(stderr, "grit: unknown command '%s' (see grit --help)\n", argv[1]);
         return 2;
     }

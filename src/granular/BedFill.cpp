@@ -47,4 +47,26 @@ std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
     return placed;
 }
 
+Real SurfaceHeight(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny, Real* rms)
+{
+    Require(nx > 0 && ny > 0 && hi.x() > lo.x() && hi.y() > lo.y(), "surface height: empty window");
+    std::vector<Real> top(std::size_t(nx) * ny, lo.z());
+    for (std::size_t s = 0; s < p.SphereCount(); ++s)
+    {
+        const Vec3& x = p.spherePosition[s];
+        if (x.x() < lo.x() || x.x() >= hi.x() || x.y() < lo.y() || x.y() >= hi.y()) continue;
+        const int i = std::clamp(int((x.x() - lo.x()) / (hi.x() - lo.x()) * nx), 0, nx - 1);
+        const int j = std::clamp(int((x.y() - lo.y()) / (hi.y() - lo.y()) * ny), 0, ny - 1);
+        Real& t = top[std::size_t(j) * nx + i];
+        t = std::max(t, x.z() + p.sphereRadius[s]);
+    }
+    Real mean = 0, var = 0;
+    for (Real t : top)
+        mean += t / Real(top.size());
+    for (Real t : top)
+        var += (t - mean) * (t - mean) / Real(top.size());
+    if (rms) *rms = std::sqrt(var);
+    return mean;
+}
+
 } // namespace grit

@@ -32,4 +32,10 @@ struct LatticeFill
 /// spacing 2 x bounding radius x maxScale inside [lo, hi]. Returns the number placed.
 std::size_t FillLattice(GranularWorld& world, const LatticeFill& fill);
 
+/// Surface height of a bed (m): the mean over an nx x ny grid of columns covering [lo, hi] in x
+/// and y of the highest sphere top in each column; `rms` (m) receives how much the column tops
+/// vary (the bed's flatness). Columns with no sphere count as height lo.z().
+Real SurfaceHeight(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny,
+                   Real* rms = nullptr);
+
 } // namespace grit
