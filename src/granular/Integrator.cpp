@@ -11,25 +11,38 @@ namespace grit
 namespace
 {
 // Quaternion of a rotation by `angle` (rad) about body axis k.
-Quat AxisRotation(int k, Real angle)
+// sin and cos of x; DEM steps turn by tiny angles, where the series equals sin and cos to round-off
+// (the first omitted terms are below 1e-20) and costs far less than calling them.
+inline void SinCos(Real x, Real& s, Real& c)
 {
-    const Real h = 0.5 * angle;
-    Quat q(std::cos(h), 0, 0, 0);
-    q.coeffs()[k] = std::sin(h); // coeffs() order is x, y, z, w
-    return q;
+    if (std::abs(x) < 1e-3)
+    {
+        const Real x2 = x * x;
+        s = x * (1.0 - x2 / 6.0 + x2 * x2 / 120.0);
+        c = 1.0 - x2 / 2.0 + x2 * x2 / 24.0;
+    }
+    else
+    {
+        s = std::sin(x);
+        c = std::cos(x);
+    }
 }
 
 // One exact sub-flow about body axis k over time h: the body turns by theta = h pi_k / I_k, and the
-// body-frame momentum pi turns the other way.
+// body-frame momentum pi turns the other way. One half-angle sine and cosine serve both.
 void SubFlow(int k, Real h, const Vec3& I, Quat& q, Vec3& pi)
 {
     const Real theta = h * pi[k] / I[k];
-    const Real c = std::cos(theta), s = std::sin(theta);
+    Real sh, ch;
+    SinCos(0.5 * theta, sh, ch);
+    const Real c = ch * ch - sh * sh, s = 2.0 * sh * ch; // cos(theta), sin(theta)
     const int a = (k + 1) % 3, b = (k + 2) % 3;
     const Real pa = pi[a], pb = pi[b];
     pi[a] = c * pa + s * pb;
     pi[b] = -s * pa + c * pb;
-    q = q * AxisRotation(k, theta);
+    Quat r(ch, 0, 0, 0);
+    r.coeffs()[k] = sh; // coeffs() order is x, y, z, w
+    q = q * r;
 }
 
 bool Isotropic(const Vec3& I)
@@ -39,9 +52,8 @@ bool Isotropic(const Vec3& I)
 
 // Rolling friction on an isotropic body: L is parallel to omega, so the limiter of KickedMomentum
 // reduces |L| by at most the impulse `rollImpulse` (N m s) and never below zero.
-inline Vec3 SphereKick(const Vec3& L, Real rollImpulse, Real invI)
+inline Vec3 SphereKick(const Vec3& L, Real rollImpulse)
 {
-    (void)invI;
     if (rollImpulse <= 0) return L;
     const Real l = L.norm();
     if (l == 0) return L;
@@ -53,20 +65,11 @@ inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt)
 {
     const Real w2 = w.squaredNorm();
     if (w2 == 0) return q0;
-    // q <- (cos(angle/2), sin(angle/2) axis) q. DEM steps turn by tiny angles, where the series
-    // below equals sin and cos to round-off and costs far less than calling them.
-    const Real wn = std::sqrt(w2), x = 0.5 * wn * dt, x2 = x * x;
-    Real c, sOverW;
-    if (x < 1e-3)
-    {
-        c = 1.0 - x2 / 2.0 + x2 * x2 / 24.0;
-        sOverW = 0.5 * dt * (1.0 - x2 / 6.0 + x2 * x2 / 120.0); // sin(x) / |w|
-    }
-    else
-    {
-        c = std::cos(x);
-        sOverW = std::sin(x) / wn;
-    }
+    // q <- (cos(angle/2), sin(angle/2) axis) q.
+    const Real wn = std::sqrt(w2);
+    Real sn, c;
+    SinCos(0.5 * wn * dt, sn, c);
+    const Real sOverW = sn / wn;
     // Hamilton product dq * q0 written out, then renormalised.
     const Real dw = c, dx = sOverW * w.x(), dy = sOverW * w.y(), dz = sOverW * w.z();
     const Real qw = q0.w(), qx = q0.x(), qy = q0.y(), qz = q0.z();
@@ -87,14 +90,14 @@ inline Real BeginStepSphere(ParticleStore& p, std::size_t c, const Vec3& gravity
     const Real invI = p.invInertia[c][0];
     const Real roll = h * p.rollingMoment[c];
     const Vec3 v = p.velocity[c] + h * a;
-    const Vec3 L = SphereKick(p.angularMomentum[c] + h * p.torque[c], roll, invI);
+    const Vec3 L = SphereKick(p.angularMomentum[c] + h * p.torque[c], roll);
     p.velocity[c] = v;
     p.angularMomentum[c] = L;
     const Vec3 x = p.position[c] + dt * v;
     p.position[c] = x;
     p.orientation[c] = RotateIsotropic(p.orientation[c], L * invI, dt);
     const Vec3 vc = v + h * a;
-    const Vec3 wc = SphereKick(L + h * p.torque[c], roll, invI) * invI;
+    const Vec3 wc = SphereKick(L + h * p.torque[c], roll) * invI;
     p.contactVelocity[c] = vc;
     p.contactAngularVelocity[c] = wc;
     const std::uint32_t k = p.firstSphere[c];
@@ -187,8 +190,7 @@ void EndStep(ParticleStore& p, const Vec3& gravity, Real h)
             // Lone isotropic sphere: the same kick with omega = L / I.
             p.velocity[c] += h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
             const Real invI = p.invInertia[c][0];
-            p.angularMomentum[c] =
-                SphereKick(p.angularMomentum[c] + h * p.torque[c], h * p.rollingMoment[c], invI);
+            p.angularMomentum[c] = SphereKick(p.angularMomentum[c] + h * p.torque[c], h * p.rollingMoment[c]);
             p.angularVelocity[c] = p.angularMomentum[c] * invI;
             continue;
         }
