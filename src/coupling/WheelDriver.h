@@ -3,7 +3,7 @@
 #pragma once
 
 #include "core/Types.h"
-#include "granular/PluginSettings.h"
+#include "granular/NamedRegistry.h"
 
 #include <functional>
 #include <memory>
@@ -40,24 +40,11 @@ public:
     virtual WheelCommand Command(const WheelState& state) = 0;
 };
 
-using WheelDriverFactory = std::function<std::unique_ptr<WheelDriver>(const PluginSettings&)>;
-
-/// Drivers by name; built-ins come from the table in plugins/BuiltinPlugins.cpp.
-class DriverRegistry
+/// Drivers by name; built-ins come from the table in plugins/BuiltinDrivers.cpp.
+class DriverRegistry : public NamedRegistry<WheelDriver>
 {
 public:
-    void Register(const std::string& name, const std::string& description, WheelDriverFactory factory);
-    std::unique_ptr<WheelDriver> Create(const std::string& name, const PluginSettings& settings) const;
-    bool Has(const std::string& name) const;
-    std::vector<std::string> Names() const;
-
-private:
-    struct Entry
-    {
-        std::string name, description;
-        WheelDriverFactory factory;
-    };
-    std::vector<Entry> mEntries;
+    DriverRegistry() : NamedRegistry<WheelDriver>("driver") {}
 };
 
 } // namespace grit

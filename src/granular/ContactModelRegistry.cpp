@@ -7,39 +7,6 @@
 namespace grit
 {
 
-void ContactModelRegistry::Register(const std::string& name, const std::string& description,
-                                    ContactModelFactory factory)
-{
-    Require(!Has(name), "contact model '", name, "' registered twice");
-    mEntries.push_back({name, description, std::move(factory)});
-}
-
-bool ContactModelRegistry::Has(const std::string& name) const
-{
-    for (const auto& e : mEntries)
-        if (e.name == name) return true;
-    return false;
-}
-
-std::vector<std::string> ContactModelRegistry::Names() const
-{
-    std::vector<std::string> names;
-    for (const auto& e : mEntries)
-        names.push_back(e.name);
-    return names;
-}
-
-std::unique_ptr<ContactModel> ContactModelRegistry::Create(const std::string& name,
-                                                           const PluginSettings& settings) const
-{
-    for (const auto& e : mEntries)
-        if (e.name == name) return e.factory(settings);
-    std::string known;
-    for (const auto& e : mEntries)
-        known += (known.empty() ? "" : ", ") + e.name;
-    Fail("unknown contact model '", name, "'; known models: ", known);
-}
-
 void ContactModelRegistry::LoadLibrary(const std::string& path)
 {
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "granular/ContactModel.h"
+#include "granular/NamedRegistry.h"
 #include "granular/PluginSettings.h"
 
 #include <functional>
@@ -17,28 +18,15 @@ namespace grit
 /// ContactBatch layout.
 constexpr int kPluginAbiVersion = 1;
 
-using ContactModelFactory = std::function<std::unique_ptr<ContactModel>(const PluginSettings&)>;
+using ContactModelFactory = NamedRegistry<ContactModel>::Factory;
 
-class ContactModelRegistry
+class ContactModelRegistry : public NamedRegistry<ContactModel>
 {
 public:
-    /// Adds a model; a second model of the same name is an error.
-    void Register(const std::string& name, const std::string& description, ContactModelFactory factory);
-    /// Builds model `name` from `settings`; an unknown name lists the known ones.
-    std::unique_ptr<ContactModel> Create(const std::string& name, const PluginSettings& settings) const;
-    bool Has(const std::string& name) const;
-    std::vector<std::string> Names() const;
+    ContactModelRegistry() : NamedRegistry<ContactModel>("contact model") {}
     /// Loads a shared library exporting `extern "C" int grit_register_plugins(int abi,
     /// grit::ContactModelRegistry*)` which must return 0 after checking `abi == kPluginAbiVersion`.
     void LoadLibrary(const std::string& path);
-
-private:
-    struct Entry
-    {
-        std::string name, description;
-        ContactModelFactory factory;
-    };
-    std::vector<Entry> mEntries;
 };
 
 } // namespace grit
