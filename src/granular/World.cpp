@@ -440,7 +440,9 @@ void GranularWorld::UpdateWallGeometry()
                 ++k;
             if (k == k1)
             {
-                overflow = true; // more contacts than slots: the next step rebuilds
+                // More contacts than slots: the next step rebuilds with more, up to the cap (a
+                // group already at the cap drops its farthest contacts instead of rebuilding).
+                overflow = overflow || (k1 - k0) < std::uint32_t(kMaxWallSlots);
                 continue;
             }
             assigned[k - k0] = j;
