@@ -1,6 +1,7 @@
 // The same scene gives bitwise identical state at any thread count.
 #include "Helpers.h"
 #include "core/Parallel.h"
+#include "coupling/MeshWall.h"
 #include "granular/BedFill.h"
 #include "granular/Gemm.h"
 
@@ -57,5 +58,44 @@ TEST_CASE("Settling bed of 2000+ clumps: same state hash at 1, 2 and 3 threads",
         CHECK(SettleHash(2, periodic, material) == h1);
         CHECK(SettleHash(3, periodic, material) == h1);
     }
+    SetThreadCount(saved);
+}
+
+TEST_CASE("A bed settling into a triangle-mesh box: same state hash at 1 and 2 threads", "[determinism]")
+{
+    auto run = [](int threads)
+    {
+        SetThreadCount(threads);
+        GranularWorld w;
+        const GemmIds ids = AddGemm(w.Materials(), "1311");
+        const TemplateId t = w.AddTemplate(MakeSphereChainTemplate("gemm", 2, 0.006, 0.3747));
+        // An open box of 10 triangles with inward normals, 1.6 x 1.0 m, 0.2 m high: wide enough that
+        // the wall-contact loops run on several threads.
+        TriangleMesh box;
+        box.vertices = {{0, 0, 0},   {1.6, 0, 0},   {1.6, 1.0, 0},   {0, 1.0, 0},
+                        {0, 0, 0.2}, {1.6, 0, 0.2}, {1.6, 1.0, 0.2}, {0, 1.0, 0.2}};
+        box.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 4, 5}, {0, 5, 1}, {3, 2, 6},
+                         {3, 6, 7}, {0, 3, 7}, {0, 7, 4}, {1, 5, 6}, {1, 6, 2}};
+        w.AddWall(std::make_unique<MeshWall>(box, ids.geometry));
+        LatticeFill f;
+        f.lo = Vec3(0, 0, 0);
+        f.hi = Vec3(1.6, 1.0, 0.2);
+        f.count = 3000;
+        f.templateId = t;
+        f.material = ids.particle;
+        f.scale = {0.05, 0.9, 1.1};
+        f.velocity = 0.2;
+        FillLattice(w, f);
+        w.SetContactModel(MakeBuiltinRegistry().Create("hertz_mindlin", {}));
+        w.SetTimeStepFraction(0.25);
+        REQUIRE(w.Particles().ClumpCount() == 3000);
+        w.Step(2000);
+        REQUIRE(w.WallContacts().Size() > 2048);
+        REQUIRE(w.TouchingWallCount() > 1000);
+        return w.StateHash();
+    };
+    const int saved = GetThreadCount();
+    const std::uint64_t h1 = run(1);
+    CHECK(run(2) == h1);
     SetThreadCount(saved);
 }
