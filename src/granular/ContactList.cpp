@@ -47,7 +47,7 @@ void ContactList::Rebuild(std::vector<std::uint64_t>& newKeys)
     geometry.swap(newGeometry);
     present.swap(newPresent);
     result.assign(n, Result());
-    point.assign(n, Vec3::Zero());
+    point.assign(wall ? n : 0, Vec3::Zero());
 }
 
 std::size_t ContactList::TouchingCount() const

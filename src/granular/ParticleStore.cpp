@@ -57,12 +57,6 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
     return c;
 }
 
-Vec3 ParticleStore::AngularVelocityFromMomentum(std::size_t c) const
-{
-    const Mat3 R = orientation[c].toRotationMatrix();
-    return R * invInertia[c].cwiseProduct(R.transpose() * angularMomentum[c]);
-}
-
 Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference)
 {
     const std::uint32_t first = firstSphere[c], count = sphereCount[c];

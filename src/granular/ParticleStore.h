@@ -72,8 +72,6 @@ struct ParticleStore
     std::uint32_t AddClump(const ClumpTemplate& tpl, TemplateId tid, const Vec3& x, const Quat& q, Real s,
                            MaterialId mat, Real rho, const Vec3& v, const Vec3& w);
 
-    /// World-frame angular velocity of clump c from its angular momentum and orientation.
-    Vec3 AngularVelocityFromMomentum(std::size_t c) const;
     /// Recomputes every sphere's world position and kinematics record from its owner's state.
     void UpdateSpherePositions();
     /// Same for the spheres of clump c; returns the largest squared distance (m^2) of those spheres
