@@ -12,6 +12,23 @@ using namespace grit::test;
 
 namespace
 {
+// Fills [0, hi] (m) with up to `count` clumps of template t at speeds up to 0.2 m/s and sets the model.
+void FillAndPrepare(GranularWorld& w, TemplateId t, MaterialId m, const Vec3& hi, std::size_t count,
+                    const std::string& model)
+{
+    LatticeFill f;
+    f.lo = Vec3(0, 0, 0);
+    f.hi = hi;
+    f.count = count;
+    f.templateId = t;
+    f.material = m;
+    f.scale = {0.05, 0.9, 1.1};
+    f.velocity = 0.2;
+    FillLattice(w, f);
+    w.SetContactModel(MakeBuiltinRegistry().Create(model, {}));
+    w.SetTimeStepFraction(0.25);
+}
+
 std::uint64_t SettleHash(int threads, bool periodic, const std::string& material)
 {
     SetThreadCount(threads);
@@ -28,18 +45,8 @@ std::uint64_t SettleHash(int threads, bool periodic, const std::string& material
     for (auto& wall : MakeBoxWalls(Vec3(0, 0, 0), Vec3(0.4, 0.25, 0.6), ids.geometry, false))
         if (!periodic || std::abs(static_cast<PlaneWall&>(*wall).Normal().x()) < 0.5)
             w.AddWall(std::move(wall));
-    LatticeFill f;
-    f.lo = Vec3(0, 0, 0);
-    f.hi = Vec3(0.4, 0.25, 0.6);
-    f.count = 2500;
-    f.templateId = t;
-    f.material = ids.particle;
-    f.scale = {0.05, 0.9, 1.1};
-    f.velocity = 0.2;
-    FillLattice(w, f);
-    w.SetContactModel(
-        MakeBuiltinRegistry().Create(FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin", {}));
-    w.SetTimeStepFraction(0.25);
+    FillAndPrepare(w, t, ids.particle, Vec3(0.4, 0.25, 0.6), 2500,
+                   FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin");
     REQUIRE(w.Particles().ClumpCount() >= 2000);
     w.Step(1500);
     REQUIRE(w.TouchingPairCount() + w.TouchingWallCount() > 300);
@@ -77,17 +84,7 @@ TEST_CASE("A bed settling into a triangle-mesh box: same state hash at 1 and 2 t
         box.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 4, 5}, {0, 5, 1}, {3, 2, 6},
                          {3, 6, 7}, {0, 3, 7}, {0, 7, 4}, {1, 5, 6}, {1, 6, 2}};
         w.AddWall(std::make_unique<MeshWall>(box, ids.geometry));
-        LatticeFill f;
-        f.lo = Vec3(0, 0, 0);
-        f.hi = Vec3(1.6, 1.0, 0.2);
-        f.count = 3000;
-        f.templateId = t;
-        f.material = ids.particle;
-        f.scale = {0.05, 0.9, 1.1};
-        f.velocity = 0.2;
-        FillLattice(w, f);
-        w.SetContactModel(MakeBuiltinRegistry().Create("hertz_mindlin", {}));
-        w.SetTimeStepFraction(0.25);
+        FillAndPrepare(w, t, ids.particle, Vec3(1.6, 1.0, 0.2), 3000, "hertz_mindlin");
         REQUIRE(w.Particles().ClumpCount() == 3000);
         w.Step(2000);
         REQUIRE(w.WallContacts().Size() > 2048);

@@ -144,36 +144,31 @@ TEST_CASE("Chung-Ooi test 1: the derived glass numbers of the reference table", 
     CHECK(h.duration == Approx(4.0339e-5).epsilon(2e-4));
 }
 
-TEST_CASE("Chung-Ooi test 2: Al and Mg alloy spheres on a rigid plane", "[hertz][chung-ooi]")
+// Chung & Ooi tests 2 and 3: spheres of radius r (m) on a rigid plane at speed v (m/s), e = 1.
+struct WallCase
 {
-    const Real fraction = GENERATE(1.0 / 60, 1.0 / 200);
-    struct Case
+    Real E, nu, rho;
+};
+void CheckOnRigidPlane(std::initializer_list<WallCase> cases, Real r, Real v, Real fraction)
+{
+    for (const WallCase& c : cases)
     {
-        Real E, nu, rho;
-    };
-    for (const Case c : {Case{7.0e10, 0.30, 2699}, Case{4.0e10, 0.35, 1800}})
-    {
-        const Real r = 0.10, v = 0.2;
         const Real mass = c.rho * 4.0 / 3.0 * kPi * r * r * r;
         CheckHertz(SphereWall(c.E, c.nu, c.rho, r, v, 1.0, fraction),
                    Hertz(c.E / (1 - c.nu * c.nu), r, mass, v));
     }
 }
 
+TEST_CASE("Chung-Ooi test 2: Al and Mg alloy spheres on a rigid plane", "[hertz][chung-ooi]")
+{
+    const Real fraction = GENERATE(1.0 / 60, 1.0 / 200);
+    CheckOnRigidPlane({{7.0e10, 0.30, 2699}, {4.0e10, 0.35, 1800}}, 0.10, 0.2, fraction);
+}
+
 TEST_CASE("Chung-Ooi test 3: Al oxide and cast iron on a rigid plane, e = 1", "[hertz][chung-ooi]")
 {
     const Real fraction = GENERATE(1.0 / 60, 1.0 / 200);
-    struct Case
-    {
-        Real E, nu, rho;
-    };
-    for (const Case c : {Case{3.8e11, 0.23, 4000}, Case{1.0e11, 0.25, 7000}})
-    {
-        const Real r = 0.0025, v = 3.9;
-        const Real mass = c.rho * 4.0 / 3.0 * kPi * r * r * r;
-        CheckHertz(SphereWall(c.E, c.nu, c.rho, r, v, 1.0, fraction),
-                   Hertz(c.E / (1 - c.nu * c.nu), r, mass, v));
-    }
+    CheckOnRigidPlane({{3.8e11, 0.23, 4000}, {1.0e11, 0.25, 7000}}, 0.0025, 3.9, fraction);
 }
 
 TEST_CASE("Chung-Ooi test 3 sweep: rebound equals nominal e when tension is allowed", "[hertz][restitution]")
