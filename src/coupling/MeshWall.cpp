@@ -173,7 +173,6 @@ int MeshWall::Query(const Vec3& cWorld, Real r, Real margin, WallContactGeometry
     // same contact seen from a neighbouring triangle (flat region, shared edge or vertex).
     const Real tol = 1e-9 * r;
     int count = 0;
-    mLastFeatures.clear();
     Vec3 accepted[kMaxWallContacts];
     Real acceptedD[kMaxWallContacts];
     for (const Candidate& k : cand)
@@ -195,7 +194,7 @@ int MeshWall::Query(const Vec3& cWorld, Real r, Real margin, WallContactGeometry
             g.normal = mR * dir;
             g.point = mX + mR * k.p;
             g.velocity = mV + mW.cross(g.point - mX);
-            mLastFeatures.push_back(k.f);
+            g.feature = std::uint8_t(k.f);
         }
         ++count;
     }

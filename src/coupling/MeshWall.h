@@ -44,8 +44,6 @@ public:
     const TriangleMesh& BodyMesh() const { return mMesh; }
     const Vec3& Position() const { return mX; }
     const Quat& Orientation() const { return mQ; }
-    /// Feature of each contact of the last Query, in output order (for tests and diagnostics).
-    const std::vector<TriangleFeature>& LastFeatures() const { return mLastFeatures; }
 
 private:
     void BuildGrid();
@@ -62,7 +60,6 @@ private:
     Quat mQ = Quat::Identity();
     Mat3 mR = Mat3::Identity();
     Real mMotion = 0;
-    mutable std::vector<TriangleFeature> mLastFeatures;
 };
 
 } // namespace grit

@@ -16,6 +16,7 @@ struct WallContactGeometry
     Vec3 normal = Vec3::UnitZ();  ///< unit, from the wall towards the sphere centre
     Vec3 point = Vec3::Zero();    ///< contact point on the wall surface, m
     Vec3 velocity = Vec3::Zero(); ///< wall surface velocity at the point, m/s
+    std::uint8_t feature = 0;     ///< where on a mesh the point lies: 0 face, 1 edge, 2 vertex
 };
 
 /// A wall: analytic planes here, triangle meshes of rigid bodies in src/coupling.
