@@ -26,6 +26,8 @@ add_subdirectory(src/granular)
 add_subdirectory(src/rigid)
 add_subdirectory(src/coupling)
 add_subdirectory(plugins)
+add_subdirectory(src/io)
+add_subdirectory(src/scene)
 add_subdirectory(src/app)
 
 if(GRIT_BUILD_BENCH)

@@ -40,7 +40,7 @@ void SettleBed(GranularWorld& w, const BedSpec& spec, const Vec3& hi)
     f.count = spec.n;
     f.templateId = 0;
     f.material = 0;
-    f.scale = {0.1, 0.7, 1.3};
+    f.scale = ScaleDistribution::Normal(0.1, 0.7, 1.3);
     f.jitter = 0.02;
     const std::size_t placed = FillLattice(w, f);
     Require(placed == spec.n, "bench bed: lattice holds only ", placed, " of ", spec.n, " clumps");

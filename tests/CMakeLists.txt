@@ -18,9 +18,12 @@ add_executable(grit_tests
   unit/rigid/TestRigidWorld.cpp
   unit/coupling/TestMeshWall.cpp
   unit/coupling/TestWheelRig.cpp
+  unit/scene/TestSceneErrors.cpp
+  unit/scene/TestSceneRoundTrip.cpp
+  unit/app/TestResume.cpp
 )
 target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grit_tests PRIVATE grit_plugins grit_driver_plugins grit_rigid grit_coupling Catch2::Catch2)
+target_link_libraries(grit_tests PRIVATE grit_app grit_plugins grit_driver_plugins grit_rigid grit_coupling Catch2::Catch2)
 target_compile_definitions(grit_tests PRIVATE GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The test plugin resolves grit's symbols from the test executable, which exports them.
 add_library(grit_test_plugin MODULE plugins/LinearSpringPlugin.cpp)
@@ -30,3 +33,20 @@ set_target_properties(grit_tests PROPERTIES ENABLE_EXPORTS ON)
 add_dependencies(grit_tests grit_test_plugin)
 target_compile_definitions(grit_tests PRIVATE GRIT_TEST_PLUGIN_PATH="$<TARGET_FILE:grit_test_plugin>")
 catch_discover_tests(grit_tests)
+
+# Scene-file tests: `grit test` runs each scene under tests/scenes and checks its expect block.
+file(GLOB GRIT_SCENE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.yaml)
+foreach(scene ${GRIT_SCENE_TESTS})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME scene.${name}
+    COMMAND grit test ${scene} -o ${CMAKE_CURRENT_BINARY_DIR}/scene-tests
+            --set variables.bed_dir=${CMAKE_CURRENT_BINARY_DIR}/scene-tests/beds)
+endforeach()
+
+# The HDF5 layout read back by Python (h5py), and a run killed by SIGKILL leaving a readable file.
+add_test(NAME io.hdf5_layout_h5py
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/layout_test.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/layout-test)
+add_test(NAME io.sigkill_leaves_readable_result
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_run.sh $<TARGET_FILE:grit> ${CMAKE_CURRENT_SOURCE_DIR}/scenes
+          ${CMAKE_CURRENT_BINARY_DIR}/kill-test)

@@ -24,6 +24,8 @@ public:
     std::string Name() const override { return "constant_slip"; }
     WheelCommand Command(const WheelState& state) override;
     const ConstantSlipSettings& Settings() const { return mS; }
+    std::vector<Real> SaveState() const override { return {mHolding ? 1.0 : 0.0}; }
+    void LoadState(const std::vector<Real>& s) override { mHolding = !s.empty() && s[0] != 0; }
 
 private:
     ConstantSlipSettings mS;

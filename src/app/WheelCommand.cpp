@@ -85,7 +85,7 @@ int WheelMain(int argc, char** argv)
     fill.count = 1000000;
     fill.templateId = tpl;
     fill.material = ids.particle;
-    fill.scale = {0.1, 0.7, 1.3};
+    fill.scale = ScaleDistribution::Normal(0.1, 0.7, 1.3);
     const std::size_t n = FillLattice(soil, fill);
     soil.SetContactModel(
         MakeBuiltinRegistry().Create(FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin", {}));

@@ -120,6 +120,15 @@ void MeshWall::SetPose(const Vec3& x, const Quat& q, const Vec3& v, const Vec3& 
     mW = w;
 }
 
+void MeshWall::RestorePose(const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w)
+{
+    mX = x;
+    mQ = q;
+    mR = q.toRotationMatrix();
+    mV = v;
+    mW = w;
+}
+
 int MeshWall::Query(const Vec3& cWorld, Real r, Real margin, WallContactGeometry* out, int capacity) const
 {
     const Vec3 c = mR.transpose() * (cWorld - mX);

@@ -40,6 +40,11 @@ public:
     int Query(const Vec3& c, Real r, Real margin, WallContactGeometry* out, int capacity) const override;
     Real Motion() const override { return mMotion; }
     void ResetMotion() override { mMotion = 0; }
+    void RestoreMotion(Real m) override { mMotion = m; }
+    /// Sets the pose exactly as saved (no normalisation, no motion added): restoring a checkpoint.
+    void RestorePose(const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w);
+    const Vec3& Velocity() const { return mV; }
+    const Vec3& AngularVelocity() const { return mW; }
 
     const TriangleMesh& BodyMesh() const { return mMesh; }
     const Vec3& Position() const { return mX; }

@@ -38,6 +38,9 @@ public:
     virtual std::string Name() const = 0;
     /// The command for the step that starts at `state.time` (drivers may keep state, e.g. holding).
     virtual WheelCommand Command(const WheelState& state) = 0;
+    /// State a driver keeps between steps (for checkpoints); drivers without any return nothing.
+    virtual std::vector<Real> SaveState() const { return {}; }
+    virtual void LoadState(const std::vector<Real>&) {}
 };
 
 /// Drivers by name; built-ins come from the table in plugins/BuiltinDrivers.cpp.

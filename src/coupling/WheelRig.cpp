@@ -35,6 +35,35 @@ WheelRig::WheelRig(GranularWorld& soil, RigidWorld& rigid, const TriangleMesh& w
     mCarriageX = s.start.x();
 }
 
+std::vector<Real> WheelRig::SaveState() const
+{
+    const WheelMeasurements& m = mLast;
+    std::vector<Real> s = {mTime,           mCarriageX,   m.time,        m.netTraction,     m.grossTraction,
+                           m.verticalForce, m.axleHeight, m.lowestPoint, m.forwardPosition, m.slip,
+                           m.motorTorque};
+    const Vec3 &x = mMesh->Position(), &v = mMesh->Velocity(), &w = mMesh->AngularVelocity();
+    const Quat& q = mMesh->Orientation();
+    s.insert(s.end(),
+             {x.x(), x.y(), x.z(), q.w(), q.x(), q.y(), q.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()});
+    const std::vector<Real> d = mDriver->SaveState();
+    s.push_back(Real(d.size()));
+    s.insert(s.end(), d.begin(), d.end());
+    return s;
+}
+
+void WheelRig::LoadState(const std::vector<Real>& s)
+{
+    constexpr std::size_t kFixed = 11 + 13 + 1;
+    Require(s.size() >= kFixed && s.size() == kFixed + std::size_t(s[kFixed - 1]),
+            "wheel rig: saved state has the wrong length (", s.size(), " numbers)");
+    mTime = s[0];
+    mCarriageX = s[1];
+    mLast = {s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10]};
+    mMesh->RestorePose(Vec3(s[11], s[12], s[13]), Quat(s[14], s[15], s[16], s[17]), Vec3(s[18], s[19], s[20]),
+                       Vec3(s[21], s[22], s[23]));
+    mDriver->LoadState(std::vector<Real>(s.begin() + kFixed, s.end()));
+}
+
 void WheelRig::SyncMesh()
 {
     mMesh->SetPose(mRigid.Position(mWheel), mRigid.Orientation(mWheel), mRigid.Velocity(mWheel),

@@ -50,6 +50,10 @@ public:
     void Step();
     const WheelMeasurements& Last() const { return mLast; }
     std::size_t WallIndex() const { return mWall; }
+    /// The rig's own state between steps (time, carriage, last measurements, driver and mesh pose);
+    /// the granular and rigid worlds save theirs separately.
+    std::vector<Real> SaveState() const;
+    void LoadState(const std::vector<Real>& state);
     BodyHandle Wheel() const { return mWheel; }
 
 private:

@@ -10,6 +10,19 @@ namespace grit
 
 Real ScaleDistribution::Sample(Random& rng) const
 {
+    if (!scales.empty())
+    {
+        Real total = 0;
+        for (Real w : weights)
+            total += w;
+        Real u = rng.Uniform(0, total);
+        for (std::size_t k = 0; k + 1 < scales.size(); ++k)
+        {
+            if (u < weights[k]) return scales[k];
+            u -= weights[k];
+        }
+        return scales.back();
+    }
     if (sigma <= 0) return std::clamp(1.0, minScale, maxScale);
     // Rejection keeps the normal shape inside the range (a truncated normal, not a clamped one).
     for (int tries = 0; tries < 1000; ++tries)
@@ -20,12 +33,19 @@ Real ScaleDistribution::Sample(Random& rng) const
     return 1.0;
 }
 
+Real ScaleDistribution::Largest() const
+{
+    if (scales.empty()) return maxScale;
+    return *std::max_element(scales.begin(), scales.end());
+}
+
 std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
 {
     Require(f.scale.minScale > 0 && f.scale.maxScale >= f.scale.minScale,
             "lattice fill: scale range must satisfy 0 < min <= max");
+    Require(f.scale.scales.size() == f.scale.weights.size(), "lattice fill: one weight per discrete scale");
     const ClumpTemplate& t = world.Template(f.templateId);
-    const Real spacing = 2.0 * t.BoundingRadius() * f.scale.maxScale * (1.0 + 2.0 * f.jitter);
+    const Real spacing = 2.0 * t.BoundingRadius() * f.scale.Largest() * (1.0 + 2.0 * f.jitter);
     const Vec3 ext = f.hi - f.lo;
     const int nx = int(std::floor(ext.x() / spacing)), ny = int(std::floor(ext.y() / spacing)),
               nz = int(std::floor(ext.z() / spacing));

@@ -7,13 +7,26 @@
 namespace grit
 {
 
-/// Size scaling: normal with mean 1 and standard deviation `sigma`, truncated to [minScale, maxScale].
+/// Size scaling: normal with mean 1 and standard deviation `sigma`, truncated to [minScale, maxScale];
+/// or, when `scales` is not empty, a discrete mix: scales[k] with probability weights[k] / sum.
 struct ScaleDistribution
 {
     Real sigma = 0;
     Real minScale = 1;
     Real maxScale = 1;
+    std::vector<Real> scales, weights;
     Real Sample(Random& rng) const;
+    /// Largest scale it can return.
+    Real Largest() const;
+    /// Normal with standard deviation `s`, truncated to [lo, hi].
+    static ScaleDistribution Normal(Real s, Real lo, Real hi)
+    {
+        ScaleDistribution d;
+        d.sigma = s;
+        d.minScale = lo;
+        d.maxScale = hi;
+        return d;
+    }
 };
 
 struct LatticeFill

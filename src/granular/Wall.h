@@ -33,6 +33,8 @@ public:
     /// neighbour lists are rebuilt when it eats up the skin.
     virtual Real Motion() const { return 0; }
     virtual void ResetMotion() {}
+    /// Sets what Motion() reports (m): restoring a checkpoint.
+    virtual void RestoreMotion(Real) {}
     MaterialId material = 0;
 };
 

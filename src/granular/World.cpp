@@ -97,7 +97,7 @@ void GranularWorld::SetTimeStepFraction(Real fraction)
     SetTimeStep(fraction * RayleighTimeStep());
 }
 
-void GranularWorld::Prepare()
+void GranularWorld::SetupRange()
 {
     Require(mModel != nullptr, "world: no contact model set");
     Require(mDt > 0, "world: no time step set");
@@ -126,6 +126,11 @@ void GranularWorld::Prepare()
         }
     }
     mSkin = mSettings.skin > 0 ? mSettings.skin : (rmin < 1e300 ? 0.25 * rmin : 0.0);
+}
+
+void GranularWorld::Prepare()
+{
+    SetupRange();
     for (std::size_t c = 0; c < mParticles.ClumpCount(); ++c)
         mParticles.angularVelocity[c] =
             AngularVelocity(mParticles, c, mParticles.angularMomentum[c], mParticles.orientation[c]);
@@ -179,14 +184,24 @@ void GranularWorld::Rebuild()
     for (const auto& b : blocks)
         keys.insert(keys.end(), b.begin(), b.end());
     mWallContacts.Rebuild(keys);
+    for (auto& w : mWalls)
+        w->ResetMotion();
+    mWallOverflow = false;
+    BuildIndex();
+    mReference = P.spherePosition;
+    mStepsSinceRebuild = 0;
+    ++mRebuilds;
+}
+
+void GranularWorld::BuildIndex()
+{
+    const ParticleStore& P = mParticles;
+    const std::size_t ns = P.SphereCount();
     mWallGroupStart.clear();
     for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
         if (k == 0 || (mWallContacts.key[k] >> 8) != (mWallContacts.key[k - 1] >> 8))
             mWallGroupStart.push_back(std::uint32_t(k));
     mWallGroupStart.push_back(std::uint32_t(mWallContacts.Size()));
-    for (auto& w : mWalls)
-        w->ResetMotion();
-    mWallOverflow = false;
 
     // Reduction index: per sphere, where its side-i contacts start in the sorted lists; per clump,
     // the contacts where it is side j, in contact order.
@@ -212,10 +227,73 @@ void GranularWorld::Rebuild()
         for (std::size_t k = 0; k < mPairs.Size(); ++k)
             mSideJEntries[fill[P.sphereOwner[KeySecond(mPairs.key[k])]]++] = std::uint32_t(k);
     }
+}
 
-    mReference = P.spherePosition;
-    mStepsSinceRebuild = 0;
-    ++mRebuilds;
+GranularWorld::Checkpoint GranularWorld::SaveCheckpoint()
+{
+    if (mDirty) Prepare();
+    const ParticleStore& P = mParticles;
+    Checkpoint c;
+    c.position = P.position;
+    c.orientation = P.orientation;
+    c.velocity = P.velocity;
+    c.angularMomentum = P.angularMomentum;
+    c.angularVelocity = P.angularVelocity;
+    c.contactVelocity = P.contactVelocity;
+    c.contactAngularVelocity = P.contactAngularVelocity;
+    c.force = P.force;
+    c.torque = P.torque;
+    c.rollingMoment = P.rollingMoment;
+    c.externalForce = P.externalForce;
+    c.reference = mReference;
+    for (const auto& w : mWalls)
+        c.wallMotion.push_back(w->Motion());
+    c.pairs = mPairs;
+    c.walls = mWallContacts;
+    c.time = mTime;
+    c.step = mStep;
+    c.rebuilds = mRebuilds;
+    c.stepsSinceRebuild = mStepsSinceRebuild;
+    c.wallOverflow = mWallOverflow;
+    return c;
+}
+
+void GranularWorld::RestoreCheckpoint(const Checkpoint& c)
+{
+    ParticleStore& P = mParticles;
+    const std::size_t n = P.ClumpCount();
+    Require(c.position.size() == n && c.orientation.size() == n && c.velocity.size() == n &&
+                c.angularMomentum.size() == n && c.force.size() == n &&
+                c.reference.size() == P.SphereCount() && c.wallMotion.size() == mWalls.size(),
+            "checkpoint: it holds ", c.position.size(), " clumps and ", c.wallMotion.size(),
+            " walls, this world ", n, " and ", mWalls.size(), " (built from another scene?)");
+    Require(c.pairs.historySize == mPairs.historySize, "checkpoint: contact history size ",
+            c.pairs.historySize, " differs from the contact model's ", mPairs.historySize);
+    SetupRange();
+    P.position = c.position;
+    P.orientation = c.orientation;
+    P.velocity = c.velocity;
+    P.angularMomentum = c.angularMomentum;
+    P.angularVelocity = c.angularVelocity;
+    P.contactVelocity = c.contactVelocity;
+    P.contactAngularVelocity = c.contactAngularVelocity;
+    P.force = c.force;
+    P.torque = c.torque;
+    P.rollingMoment = c.rollingMoment;
+    P.externalForce = c.externalForce;
+    P.UpdateSpherePositions();
+    mReference = c.reference;
+    for (std::size_t k = 0; k < mWalls.size(); ++k)
+        mWalls[k]->RestoreMotion(c.wallMotion[k]);
+    mPairs = c.pairs;
+    mWallContacts = c.walls;
+    mTime = c.time;
+    mStep = c.step;
+    mRebuilds = c.rebuilds;
+    mStepsSinceRebuild = c.stepsSinceRebuild;
+    mWallOverflow = c.wallOverflow;
+    BuildIndex();
+    mDirty = false;
 }
 
 bool GranularWorld::NeedRebuild(Real worstDisplacement2) const

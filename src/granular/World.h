@@ -92,7 +92,27 @@ public:
     const PhaseTimes& Times() const { return mTimes; }
     const ContactList& WallContacts() const { return mWallContacts; }
 
+    /// Everything a step reads that the scene does not give: state, last forces, neighbour lists
+    /// with contact histories, rebuild bookkeeping. RestoreCheckpoint(SaveCheckpoint()) on a world
+    /// built the same way continues bitwise.
+    struct Checkpoint
+    {
+        std::vector<Vec3> position, velocity, angularMomentum, angularVelocity, contactVelocity,
+            contactAngularVelocity, force, torque, externalForce, reference;
+        std::vector<Quat> orientation;
+        std::vector<Real> rollingMoment, wallMotion;
+        ContactList pairs, walls;
+        Real time = 0;
+        std::uint64_t step = 0;
+        std::size_t rebuilds = 0, stepsSinceRebuild = 0;
+        bool wallOverflow = false;
+    };
+    Checkpoint SaveCheckpoint();
+    void RestoreCheckpoint(const Checkpoint& c);
+
 private:
+    void SetupRange();
+    void BuildIndex();
     void Prepare();
     void Rebuild();
     bool NeedRebuild(Real worstDisplacement2) const;

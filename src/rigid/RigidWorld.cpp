@@ -176,6 +176,85 @@ std::size_t RigidWorld::BodyCount() const
     return mImpl->bodies.size();
 }
 
+namespace
+{
+constexpr std::size_t kBodyState = 12 * 3 + 3 * 4 + 6; // three transforms, four vectors, the wrench
+
+void PutTransform(std::vector<Real>& out, const btTransform& t)
+{
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            out.push_back(Real(t.getBasis()[r][c]));
+    for (int k = 0; k < 3; ++k)
+        out.push_back(Real(t.getOrigin()[k]));
+}
+btTransform GetTransform(const Real*& in)
+{
+    btMatrix3x3 m;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            m[r][c] = btScalar(*in++);
+    btVector3 o;
+    for (int k = 0; k < 3; ++k)
+        o[k] = btScalar(*in++);
+    return btTransform(m, o);
+}
+void PutVector(std::vector<Real>& out, const btVector3& v)
+{
+    out.insert(out.end(), {Real(v.x()), Real(v.y()), Real(v.z())});
+}
+btVector3 GetVector(const Real*& in)
+{
+    const btVector3 v{btScalar(in[0]), btScalar(in[1]), btScalar(in[2])};
+    in += 3;
+    return v;
+}
+} // namespace
+
+std::vector<Real> RigidWorld::SaveState() const
+{
+    std::vector<Real> out;
+    for (std::size_t b = 0; b < mImpl->bodies.size(); ++b)
+    {
+        const btRigidBody& body = *mImpl->bodies[b];
+        PutTransform(out, body.getWorldTransform());
+        PutTransform(out, body.getInterpolationWorldTransform());
+        btTransform motion;
+        mImpl->states[b]->getWorldTransform(motion);
+        PutTransform(out, motion);
+        PutVector(out, body.getLinearVelocity());
+        PutVector(out, body.getAngularVelocity());
+        PutVector(out, body.getInterpolationLinearVelocity());
+        PutVector(out, body.getInterpolationAngularVelocity());
+        out.insert(out.end(), {mImpl->force[b].x(), mImpl->force[b].y(), mImpl->force[b].z(),
+                               mImpl->torque[b].x(), mImpl->torque[b].y(), mImpl->torque[b].z()});
+    }
+    return out;
+}
+
+void RigidWorld::LoadState(const std::vector<Real>& state)
+{
+    Require(state.size() == kBodyState * mImpl->bodies.size(), "rigid world: saved state holds ",
+            state.size(), " numbers, expected ", kBodyState * mImpl->bodies.size(), " (",
+            mImpl->bodies.size(), " bodies)");
+    const Real* in = state.data();
+    for (std::size_t b = 0; b < mImpl->bodies.size(); ++b)
+    {
+        btRigidBody& body = *mImpl->bodies[b];
+        body.setWorldTransform(GetTransform(in));
+        body.setInterpolationWorldTransform(GetTransform(in));
+        mImpl->states[b]->setWorldTransform(GetTransform(in));
+        body.setLinearVelocity(GetVector(in));
+        body.setAngularVelocity(GetVector(in));
+        const btVector3 lv = GetVector(in), av = GetVector(in);
+        body.setInterpolationLinearVelocity(lv);
+        body.setInterpolationAngularVelocity(av);
+        mImpl->force[b] = Vec3(in[0], in[1], in[2]);
+        mImpl->torque[b] = Vec3(in[3], in[4], in[5]);
+        in += 6;
+    }
+}
+
 std::size_t RigidWorld::AddWheelJoint(BodyHandle carriage, BodyHandle wheel, Real omega, Real maxTorque)
 {
     btRigidBody& a = mImpl->Body(carriage);

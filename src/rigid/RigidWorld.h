@@ -69,6 +69,12 @@ public:
     /// Torque (N m) the joint applied to the wheel about the axle in the last Step (the motor's).
     Real MotorTorque(std::size_t joint) const;
 
+    /// Every number Bullet carries between steps for the bodies (transforms, interpolation state,
+    /// velocities) and the pending wrenches, for checkpoints: LoadState(SaveState()) continues bitwise.
+    std::vector<Real> SaveState() const;
+    /// Restores what SaveState returned, into a world built the same way.
+    void LoadState(const std::vector<Real>& state);
+
 private:
     struct Impl;
     std::unique_ptr<Impl> mImpl;

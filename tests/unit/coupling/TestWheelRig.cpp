@@ -39,7 +39,7 @@ Bed MakeBed(Real L)
     f.count = 100000;
     f.templateId = t;
     f.material = b.ids.particle;
-    f.scale = {0.05, 0.9, 1.1};
+    f.scale = ScaleDistribution::Normal(0.05, 0.9, 1.1);
     FillLattice(*b.soil, f);
     b.soil->SetContactModel(MakeBuiltinRegistry().Create("hertz_mindlin", {}));
     b.soil->SetTimeStepFraction(0.2);

@@ -46,7 +46,7 @@ TEST_CASE("Periodic elastic gas: energy within 0.1 % over 1e4 steps, momentum to
     f.count = 600;
     f.templateId = s.sphere;
     f.material = m;
-    f.scale = {0.1, 0.8, 1.2};
+    f.scale = ScaleDistribution::Normal(0.1, 0.8, 1.2);
     f.velocity = 1.0;
     f.seed = 7;
     FillLattice(w, f);

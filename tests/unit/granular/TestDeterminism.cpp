@@ -22,7 +22,7 @@ void FillAndPrepare(GranularWorld& w, TemplateId t, MaterialId m, const Vec3& hi
     f.count = count;
     f.templateId = t;
     f.material = m;
-    f.scale = {0.05, 0.9, 1.1};
+    f.scale = ScaleDistribution::Normal(0.05, 0.9, 1.1);
     f.velocity = 0.2;
     FillLattice(w, f);
     w.SetContactModel(MakeBuiltinRegistry().Create(model, {}));

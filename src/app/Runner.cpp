@@ -1,0 +1,219 @@
+#include "app/Runner.h"
+
+#include "core/Error.h"
+#include "core/Parallel.h"
+#include "coupling/MeshWall.h"
+#include "io/Checkpoint.h"
+#include "scene/Simulation.h"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+namespace grit
+{
+
+namespace
+{
+volatile std::sig_atomic_t gStopSignal = 0;
+
+extern "C" void OnStopSignal(int sig)
+{
+    gStopSignal = sig;
+}
+
+// One progress line, rewritten in place on a terminal (quiet otherwise).
+class Progress
+{
+public:
+    explicit Progress(bool enabled) : mOn(enabled && isatty(STDERR_FILENO)) {}
+    void Line(const std::string& text)
+    {
+        if (!mOn) return;
+        std::fprintf(stderr, "\r%-100s", text.c_str());
+        std::fflush(stderr);
+        mDirty = true;
+    }
+    void Done()
+    {
+        if (mOn && mDirty) std::fprintf(stderr, "\n");
+        mDirty = false;
+    }
+
+private:
+    bool mOn;
+    bool mDirty = false;
+};
+
+CheckpointData Capture(Simulation& sim, const std::string& resultPath, std::size_t records)
+{
+    CheckpointData d;
+    d.sceneText = sim.GetScene().resolvedText;
+    d.resultPath = resultPath;
+    d.records = records;
+    d.world = sim.Soil().SaveCheckpoint();
+    if (sim.Rigid()) d.rigid = sim.Rigid()->SaveState();
+    if (sim.Rig()) d.rig = sim.Rig()->SaveState();
+    return d;
+}
+
+std::vector<PlacedMesh> Placed(Simulation& sim)
+{
+    std::vector<PlacedMesh> out;
+    for (const auto& m : sim.Meshes())
+    {
+        const auto* wall = dynamic_cast<const MeshWall*>(&sim.Soil().GetWall(m.wall));
+        if (wall) out.push_back({m.name, m.mesh, wall->Position(), wall->Orientation()});
+    }
+    return out;
+}
+} // namespace
+
+void InstallStopHandlers()
+{
+    std::signal(SIGINT, OnStopSignal);
+    std::signal(SIGTERM, OnStopSignal);
+}
+
+RunOutcome RunScene(const RunOptions& opt)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    Scene scene = LoadScene(opt.scene, opt.overrides);
+    const int threads = opt.threads > 0 ? opt.threads : scene.solver.threads;
+    if (threads > 0) SetThreadCount(threads);
+    Progress progress(opt.progress);
+    Simulation sim(scene, [&](const std::string& line) { progress.Line(line); });
+    progress.Done();
+
+    RunOutcome out;
+    const std::filesystem::path dir(opt.outDir);
+    out.resultPath = (dir / "result.h5").string();
+    out.checkpointPath = (dir / "checkpoint.h5").string();
+    out.table.columns = sim.Columns();
+    std::unique_ptr<ResultFile> result;
+    std::vector<Real> row;
+    if (!opt.resume.empty())
+    {
+        CheckpointData cp = ReadCheckpoint(opt.resume);
+        Require(cp.sceneText == scene.resolvedText, opt.resume,
+                ": the checkpoint was written by a different scene "
+                "(after includes, --set overrides and variables); resume with the same scene and overrides");
+        sim.Soil().RestoreCheckpoint(cp.world);
+        if (sim.Rigid()) sim.Rigid()->LoadState(cp.rigid);
+        if (sim.Rig()) sim.Rig()->LoadState(cp.rig);
+        out.resultPath = cp.resultPath;
+        out.checkpointPath = opt.resume;
+        result = std::make_unique<ResultFile>(cp.resultPath, sim.Columns(), cp.records, sim.StepCount());
+        // The rows before the checkpoint come back from the result file for the summary.
+        h5::File f(cp.resultPath, h5::Mode::ReadOnly);
+        h5::Handle ts = h5::OpenGroup(f.Id(), "timeseries");
+        std::vector<std::vector<Real>> cols;
+        for (const auto& c : sim.Columns())
+            cols.push_back(h5::ReadReal(ts.Id(), c));
+        for (std::size_t r = 0; r < cp.records; ++r)
+        {
+            row.clear();
+            for (const auto& c : cols)
+                row.push_back(c[r]);
+            out.table.rows.push_back(row);
+        }
+    }
+    else
+    {
+        RunInfo info;
+        info.sceneFile = scene.file;
+        info.sceneText = scene.resolvedText;
+        info.threads = GetThreadCount();
+        info.timeStep = sim.Soil().TimeStep();
+        info.rayleighFraction = sim.RayleighFraction();
+        result = std::make_unique<ResultFile>(out.resultPath, sim.Columns(), info);
+        sim.Sample(row);
+        result->Add(row);
+        out.table.rows.push_back(row);
+        result->Snapshot(sim.StepCount(), sim.Time(), sim.Soil().Particles(), Placed(sim));
+    }
+    result->SetFlushEvery(std::size_t(scene.output.flushEvery));
+
+    const OutputSpec& o = scene.output;
+    const std::uint64_t every = std::uint64_t(o.timeseriesEvery);
+    const std::uint64_t start = sim.StepCount();
+    const Real endTime = scene.solver.endTime, dt = sim.Soil().TimeStep();
+    auto lastLine = std::chrono::steady_clock::now();
+    gStopSignal = 0;
+    while (!sim.Finished())
+    {
+        sim.Step();
+        const std::uint64_t step = sim.StepCount();
+        if (step % every == 0)
+        {
+            sim.Sample(row);
+            result->Add(row);
+            out.table.rows.push_back(row);
+        }
+        if (o.snapshotEvery > 0 && step % std::uint64_t(o.snapshotEvery) == 0)
+            result->Snapshot(step, sim.Time(), sim.Soil().Particles(), Placed(sim));
+        const bool stop = gStopSignal != 0 || (opt.interruptAfter > 0 && step - start >= opt.interruptAfter);
+        if (stop || (o.checkpointEvery > 0 && step % std::uint64_t(o.checkpointEvery) == 0))
+        {
+            result->Flush();
+            WriteCheckpoint(out.checkpointPath, Capture(sim, result->Path(), result->Records()));
+        }
+        if (stop)
+        {
+            out.interrupted = true;
+            out.exitCode = gStopSignal == SIGTERM ? 143 : 130;
+            result->SetAttribute("status",
+                                 std::string("interrupted; resume with --resume ") + out.checkpointPath);
+            result->Flush();
+            progress.Done();
+            std::fprintf(stderr, "grit: stopped at step %llu (t = %.6g s); checkpoint %s\n",
+                         (unsigned long long)step, sim.Time(), out.checkpointPath.c_str());
+            out.stateHash = sim.Soil().StateHash();
+            out.steps = step;
+            return out;
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - lastLine).count() > 0.5)
+        {
+            lastLine = now;
+            const double wall = std::chrono::duration<double>(now - t0).count();
+            const double rate = double(step - start) / std::max(1e-9, wall);
+            const double left = (endTime - sim.Time()) / dt / std::max(1e-9, rate);
+            char line[200];
+            if (sim.Rig())
+                std::snprintf(line, sizeof line, "t = %.4f s  wheel x = %.4f m  %.0f steps/s  ETA %.0f s",
+                              sim.Time(), sim.Rigid()->Position(sim.Rig()->Wheel()).x(), rate, left);
+            else
+                std::snprintf(line, sizeof line, "t = %.6g s  %.0f steps/s  ETA %.0f s", sim.Time(), rate,
+                              left);
+            progress.Line(line);
+        }
+    }
+    progress.Done();
+    if (sim.StepCount() % every != 0)
+    {
+        sim.Sample(row);
+        result->Add(row);
+        out.table.rows.push_back(row);
+    }
+    result->Snapshot(sim.StepCount(), sim.Time(), sim.Soil().Particles(), Placed(sim));
+    std::string window;
+    const std::vector<SummaryEntry> summary = Summarize(scene, out.table, window);
+    result->Summary(window, summary);
+    out.expectations = Evaluate(scene, out.table);
+    bool pass = true;
+    for (const auto& e : out.expectations)
+        pass = pass && e.pass;
+    out.exitCode = pass ? 0 : 1;
+    out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.steps = sim.StepCount();
+    out.stateHash = sim.Soil().StateHash();
+    result->SetAttribute("wall_time_s", out.wallSeconds);
+    result->SetAttribute("status", std::string("finished"));
+    result->Flush();
+    return out;
+}
+
+} // namespace grit

@@ -1,0 +1,45 @@
+// Running a scene end to end: build, step, write results, snapshots, checkpoints and the summary,
+// and evaluate expectations. Used by `grit run` and `grit test`, and by the tests.
+#pragma once
+
+#include "scene/Results.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace grit
+{
+
+struct RunOptions
+{
+    std::string scene;                  ///< scene file
+    std::vector<std::string> overrides; ///< path.to.key=value
+    std::string outDir = "grit-out";    ///< result.h5, result.xmf, checkpoint.h5 go here
+    int threads = 0;                    ///< 0: the scene's solver.threads, else all available
+    std::string resume;                 ///< checkpoint to continue from ("" for a new run)
+    bool progress = true;               ///< a progress line when stderr is a terminal
+    /// Tests only: behave as if a signal arrived after this many steps (0: never).
+    std::uint64_t interruptAfter = 0;
+};
+
+struct RunOutcome
+{
+    int exitCode = 0; ///< 0 done, 1 an expectation failed, 130/143 interrupted by SIGINT/SIGTERM
+    bool interrupted = false;
+    std::string resultPath, checkpointPath;
+    Table table; ///< the whole timeseries
+    std::vector<ExpectResult> expectations;
+    std::uint64_t stateHash = 0; ///< GranularWorld::StateHash at the end
+    double wallSeconds = 0;
+    std::uint64_t steps = 0;
+};
+
+/// Runs a scene (or resumes one). Throws a GritError for bad input; results written before an
+/// error stay in the result file.
+RunOutcome RunScene(const RunOptions& options);
+
+/// Installs SIGINT/SIGTERM handlers that ask a running RunScene to checkpoint and stop.
+void InstallStopHandlers();
+
+} // namespace grit

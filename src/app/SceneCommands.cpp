@@ -1,0 +1,324 @@
+#include "SceneCommands.h"
+
+#include "app/Runner.h"
+#include "core/Error.h"
+#include "core/Parallel.h"
+#include "io/BedFile.h"
+#include "io/H5.h"
+#include "scene/BedFactory.h"
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace grit
+{
+
+namespace
+{
+const char* kRunHelp =
+    "usage: grit run SCENE [--set path.to.key=value]... [-o DIR] [--threads N] [--resume CKPT] [--quiet]\n"
+    "  Runs a scene file: builds (or loads) its bed, steps to solver.end_time (or the wheel's\n"
+    "  solver.end_wheel_x), and writes DIR/result.h5 (timeseries, snapshots, summary; default DIR\n"
+    "  grit-out), DIR/result.xmf for ParaView and DIR/checkpoint.h5 (every output.checkpoint_every\n"
+    "  steps and on SIGINT/SIGTERM). --resume continues from a checkpoint, bitwise as if never stopped\n"
+    "  (same scene and --set values). Exit codes: 0 done, 1 an expectation failed, 2 bad command line,\n"
+    "  3 bad input, 4 run failed, 130/143 stopped by SIGINT/SIGTERM (checkpoint written).";
+const char* kBedHelp =
+    "usage: grit bed SCENE [--set k=v]... [--threads N] [--force]\n"
+    "  Builds the scene's bed (bed section) and saves it to bed.file, printing its particle\n"
+    "  count, bulk density, surface height and flatness. An existing file is kept unless\n"
+    "  --force. Exit codes as grit run.";
+const char* kCheckHelp =
+    "usage: grit check SCENE [--set k=v]...\n"
+    "  Reads and checks a scene (includes, overrides, every key, plugins, mesh files) without\n"
+    "  running it, and prints the resolved scene. Exit 0 when valid, 3 with the first problem.";
+const char* kInfoHelp =
+    "usage: grit info FILE.h5\n"
+    "  What a result (or bed, or checkpoint) file holds: attributes, timeseries columns and\n"
+    "  lengths, snapshots, and the summary.";
+const char* kTestHelp =
+    "usage: grit test SCENE... [--set k=v]... [-o DIR] [--threads N]\n"
+    "  Runs each scene and checks its expect block, printing expected, got and PASS/FAIL\n"
+    "  for each expectation. Exit 0 when all pass, 1 otherwise.";
+
+struct Args
+{
+    std::vector<std::string> positional, overrides;
+    std::string outDir = "grit-out", resume;
+    int threads = 0;
+    bool quiet = false, force = false, help = false;
+};
+
+Args Parse(int argc, char** argv, const char* help)
+{
+    Args a;
+    for (int k = 2; k < argc; ++k)
+    {
+        const std::string s = argv[k];
+        auto value = [&]() -> std::string
+        {
+            if (k + 1 >= argc) throw std::invalid_argument("option " + s + " needs a value");
+            return argv[++k];
+        };
+        if (s == "--help" || s == "-h")
+            a.help = true;
+        else if (s == "--set")
+            a.overrides.push_back(value());
+        else if (s == "-o")
+            a.outDir = value();
+        else if (s == "--resume")
+            a.resume = value();
+        else if (s == "--threads")
+        {
+            const std::string v = value();
+            std::size_t used = 0;
+            int n = 0;
+            try
+            {
+                n = std::stoi(v, &used);
+            }
+            catch (const std::exception&)
+            {
+            }
+            if (used != v.size() || n < 1)
+                throw std::invalid_argument("--threads needs a positive integer, got '" + v + "'");
+            a.threads = n;
+        }
+        else if (s == "--quiet")
+            a.quiet = true;
+        else if (s == "--force")
+            a.force = true;
+        else if (!s.empty() && s[0] == '-')
+            throw std::invalid_argument("unknown option '" + s + "'");
+        else
+            a.positional.push_back(s);
+    }
+    if (a.help) std::puts(help);
+    return a;
+}
+
+int UsageError(const char* cmd, const std::string& what)
+{
+    std::fprintf(stderr, "grit %s: %s (see grit %s --help)\n", cmd, what.c_str(), cmd);
+    return kExitUsage;
+}
+
+// Parses the command line (usage errors exit 2), answers --help, checks the positional count
+// (exactly one when `single`, else at least one), then runs `body`, mapping input errors to
+// kExitInput and others to kExitRuntime.
+template <typename F>
+int Command(int argc, char** argv, const char* cmd, const char* help, bool single, const char* expected,
+            F&& body)
+{
+    Args a;
+    try
+    {
+        a = Parse(argc, argv, help);
+    }
+    catch (const std::invalid_argument& e)
+    {
+        return UsageError(cmd, e.what());
+    }
+    if (a.help) return kExitOk;
+    if (single ? a.positional.size() != 1 : a.positional.empty()) return UsageError(cmd, expected);
+    try
+    {
+        return body(a);
+    }
+    catch (const GritError& e)
+    {
+        std::fprintf(stderr, "grit %s: error: %s\n", cmd, e.what());
+        return kExitInput;
+    }
+    catch (const std::exception& e)
+    {
+        std::fprintf(stderr, "grit %s: failed: %s\n", cmd, e.what());
+        return kExitRuntime;
+    }
+}
+
+void PrintOutcome(const RunOutcome& r)
+{
+    std::printf("result: %s (%zu records, %llu steps, %.1f s wall)\n", r.resultPath.c_str(),
+                r.table.rows.size(), (unsigned long long)r.steps, r.wallSeconds);
+    if (!r.expectations.empty()) std::fputs(FormatExpectations(r.expectations).c_str(), stdout);
+}
+} // namespace
+
+int RunMain(int argc, char** argv)
+{
+    return Command(argc, argv, "run", kRunHelp, true, "expected one scene file",
+                   [&](const Args& a)
+                   {
+                       InstallStopHandlers();
+                       RunOptions o;
+                       o.scene = a.positional[0];
+                       o.overrides = a.overrides;
+                       o.outDir = a.outDir;
+                       o.threads = a.threads;
+                       o.resume = a.resume;
+                       o.progress = !a.quiet;
+                       const RunOutcome r = RunScene(o);
+                       PrintOutcome(r);
+                       return r.exitCode;
+                   });
+}
+
+int BedMain(int argc, char** argv)
+{
+    return Command(argc, argv, "bed", kBedHelp, true, "expected one scene file",
+                   [&](const Args& a)
+                   {
+                       const Scene s = LoadScene(a.positional[0], a.overrides);
+                       Require(s.bed.has_value(), a.positional[0], ": the scene has no 'bed' section");
+                       if (a.threads > 0)
+                           SetThreadCount(a.threads);
+                       else if (s.solver.threads > 0)
+                           SetThreadCount(s.solver.threads);
+                       if (std::filesystem::exists(s.bed->file) && !a.force)
+                       {
+                           std::printf("bed %s exists: %s (use --force to rebuild)\n", s.bed->file.c_str(),
+                                       DescribeBed(LoadBed(s.bed->file)).c_str());
+                           return kExitOk;
+                       }
+                       const SavedBed b =
+                           BuildBed(s, [](const std::string& line) { std::printf("%s\n", line.c_str()); });
+                       SaveBed(s.bed->file, b);
+                       std::printf("bed saved to %s: %s\n", s.bed->file.c_str(), DescribeBed(b).c_str());
+                       return kExitOk;
+                   });
+}
+
+int CheckMain(int argc, char** argv)
+{
+    return Command(argc, argv, "check", kCheckHelp, false, "expected a scene file",
+                   [&](const Args& a)
+                   {
+                       for (const auto& file : a.positional)
+                       {
+                           const Scene s = LoadScene(file, a.overrides);
+                           std::printf(
+                               "# %s: valid (%zu materials, %zu templates, %zu particles, %zu walls%s%s, %zu "
+                               "expectations)\n%s",
+                               file.c_str(), s.materials.size(), s.templates.size(), s.particles.size(),
+                               s.walls.size(), s.bed ? ", a bed" : "", s.wheel ? ", a wheel" : "",
+                               s.expects.size(), s.resolvedText.c_str());
+                       }
+                       return kExitOk;
+                   });
+}
+
+namespace
+{
+herr_t PrintAttr(hid_t loc, const char* name, const H5A_info_t*, void*)
+{
+    h5::Handle a(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
+    h5::Handle type(H5Aget_type(a.Id()), H5Tclose);
+    if (H5Tget_class(type.Id()) == H5T_STRING)
+    {
+        std::string v = h5::GetAttrString(loc, name);
+        if (v.size() > 70 || v.find('\n') != std::string::npos)
+            v = v.substr(0, std::min<std::size_t>(v.find('\n'), 70)) + " ... (" + std::to_string(v.size()) +
+                " chars)";
+        std::printf("  %s: %s\n", name, v.c_str());
+    }
+    else if (H5Tget_class(type.Id()) == H5T_FLOAT)
+        std::printf("  %s: %.9g\n", name, h5::GetAttrReal(loc, name));
+    else
+        std::printf("  %s: %lld\n", name, h5::GetAttrInt(loc, name));
+    return 0;
+}
+} // namespace
+
+int InfoMain(int argc, char** argv)
+{
+    return Command(argc, argv, "info", kInfoHelp, true, "expected one .h5 file",
+                   [&](const Args& a)
+                   {
+                       const std::string path = a.positional[0];
+                       Require(std::filesystem::is_regular_file(path), "'", path, "' does not exist");
+                       h5::File f(path, h5::Mode::ReadOnly);
+                       const hid_t root = f.Id();
+                       std::printf("%s\nattributes:\n", path.c_str());
+                       hsize_t idx = 0;
+                       H5Aiterate2(root, H5_INDEX_NAME, H5_ITER_INC, &idx, PrintAttr, nullptr);
+                       if (h5::Exists(root, "bed"))
+                       {
+                           std::printf("bed:\n");
+                           h5::Handle g = h5::OpenGroup(root, "bed");
+                           idx = 0;
+                           H5Aiterate2(g.Id(), H5_INDEX_NAME, H5_ITER_INC, &idx, PrintAttr, nullptr);
+                       }
+                       if (h5::Exists(root, "timeseries"))
+                       {
+                           h5::Handle g = h5::OpenGroup(root, "timeseries");
+                           const std::string cols = h5::GetAttrString(g.Id(), "columns");
+                           const std::string first = cols.substr(0, cols.find(','));
+                           std::printf("timeseries: %llu records of: %s\n",
+                                       (unsigned long long)h5::Length(g.Id(), first), cols.c_str());
+                       }
+                       if (h5::Exists(root, "snapshots"))
+                       {
+                           h5::Handle g = h5::OpenGroup(root, "snapshots");
+                           H5G_info_t gi;
+                           H5Gget_info(g.Id(), &gi);
+                           std::printf("snapshots: %llu\n", (unsigned long long)gi.nlinks);
+                       }
+                       if (h5::Exists(root, "summary"))
+                       {
+                           h5::Handle g = h5::OpenGroup(root, "summary");
+                           std::printf("summary over %s:\n", h5::GetAttrString(g.Id(), "window").c_str());
+                           H5G_info_t gi;
+                           H5Gget_info(g.Id(), &gi);
+                           for (hsize_t k = 0; k < gi.nlinks; ++k)
+                           {
+                               char name[256] = {0};
+                               H5Lget_name_by_idx(g.Id(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name,
+                                                  sizeof name, H5P_DEFAULT);
+                               h5::Handle q = h5::OpenGroup(g.Id(), name);
+                               std::printf("  %-16s mean %14.6g  std %12.6g  (%lld samples)\n", name,
+                                           h5::GetAttrReal(q.Id(), "mean"), h5::GetAttrReal(q.Id(), "std"),
+                                           h5::GetAttrInt(q.Id(), "samples"));
+                           }
+                       }
+                       else if (h5::Exists(root, "timeseries"))
+                           std::printf("summary: none (the run did not finish)\n");
+                       return kExitOk;
+                   });
+}
+
+int TestMain(int argc, char** argv)
+{
+    return Command(
+        argc, argv, "test", kTestHelp, false, "expected one or more scene files",
+        [&](const Args& a)
+        {
+            int failed = 0;
+            for (const auto& file : a.positional)
+            {
+                RunOptions o;
+                o.scene = file;
+                o.overrides = a.overrides;
+                o.outDir = (std::filesystem::path(a.outDir) / std::filesystem::path(file).stem()).string();
+                o.threads = a.threads;
+                o.progress = false;
+                const RunOutcome r = RunScene(o);
+                std::printf("== %s (%.1f s)\n", file.c_str(), r.wallSeconds);
+                if (r.expectations.empty())
+                {
+                    std::printf("FAIL  %s has no expect block\n", file.c_str());
+                    ++failed;
+                }
+                std::fputs(FormatExpectations(r.expectations).c_str(), stdout);
+                for (const auto& e : r.expectations)
+                    failed += e.pass ? 0 : 1;
+            }
+            std::printf("%s: %d failed\n", failed ? "FAILED" : "passed", failed);
+            return failed ? kExitFailed : kExitOk;
+        });
+}
+
+} // namespace grit

@@ -1,0 +1,65 @@
+#include "io/BedFile.h"
+
+#include "core/Error.h"
+#include "io/H5.h"
+
+#include <filesystem>
+
+namespace grit
+{
+
+void SaveBed(const std::string& path, const SavedBed& b)
+{
+    const std::filesystem::path target(path);
+    if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+    const std::string tmp = path + ".tmp";
+    {
+        h5::File f(tmp, h5::Mode::Create);
+        h5::Handle g = h5::Group(f.Id(), "bed");
+        const hsize_t n = b.position.size();
+        h5::WriteVectors(g.Id(), "position", b.position);
+        h5::WriteVectors(g.Id(), "velocity", b.velocity);
+        h5::WriteVectors(g.Id(), "angular_velocity", b.angularVelocity);
+        h5::WriteQuaternions(g.Id(), "orientation", b.orientation);
+        h5::Write(g.Id(), "template", b.templateId.data(), {n});
+        h5::Write(g.Id(), "scale", b.scale.data(), {n});
+        h5::SetAttr(g.Id(), "section", b.section);
+        h5::SetAttr(g.Id(), "material", b.material);
+        h5::SetAttr(g.Id(), "surface_height_m", b.surface);
+        h5::SetAttr(g.Id(), "flatness_rms_m", b.flatness);
+        h5::SetAttr(g.Id(), "bulk_density_kg_m3", b.bulkDensity);
+        h5::SetAttr(g.Id(), "kinetic_energy_J", b.kineticEnergy);
+        h5::SetAttr(g.Id(), "settled", (long long)(b.settled ? 1 : 0));
+        h5::SetAttr(g.Id(), "count", (long long)n);
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+SavedBed LoadBed(const std::string& path)
+{
+    Require(std::filesystem::is_regular_file(path), "bed file '", path, "' does not exist");
+    h5::File f(path, h5::Mode::ReadOnly);
+    Require(h5::Exists(f.Id(), "bed"), "bed file '", path, "' holds no /bed group");
+    h5::Handle g = h5::OpenGroup(f.Id(), "bed");
+    SavedBed b;
+    b.position = h5::ReadVectors(g.Id(), "position");
+    b.velocity = h5::ReadVectors(g.Id(), "velocity");
+    b.angularVelocity = h5::ReadVectors(g.Id(), "angular_velocity");
+    b.orientation = h5::ReadQuaternions(g.Id(), "orientation");
+    b.templateId = h5::ReadU32(g.Id(), "template");
+    b.scale = h5::ReadReal(g.Id(), "scale");
+    const std::size_t n = b.position.size();
+    Require(b.velocity.size() == n && b.angularVelocity.size() == n && b.orientation.size() == n &&
+                b.templateId.size() == n && b.scale.size() == n,
+            "bed file '", path, "': datasets under /bed differ in length");
+    b.section = h5::GetAttrString(g.Id(), "section");
+    b.material = h5::GetAttrString(g.Id(), "material");
+    b.surface = h5::GetAttrReal(g.Id(), "surface_height_m");
+    b.flatness = h5::GetAttrReal(g.Id(), "flatness_rms_m");
+    b.bulkDensity = h5::GetAttrReal(g.Id(), "bulk_density_kg_m3");
+    b.kineticEnergy = h5::GetAttrReal(g.Id(), "kinetic_energy_J");
+    b.settled = h5::GetAttrInt(g.Id(), "settled") != 0;
+    return b;
+}
+
+} // namespace grit

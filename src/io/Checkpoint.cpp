@@ -1,0 +1,167 @@
+#include "io/Checkpoint.h"
+
+#include "core/Error.h"
+#include "io/H5.h"
+
+#include <filesystem>
+
+namespace grit
+{
+
+namespace
+{
+void WriteReals(hid_t g, const std::string& name, const std::vector<Real>& v)
+{
+    h5::Write(g, name, v.data(), {hsize_t(v.size())});
+}
+
+constexpr int kResultReals = 11;   // force, torqueI, torqueJ, rollI, rollJ
+constexpr int kGeometryReals = 10; // overlap, normal, point, velocity
+
+void WriteContacts(hid_t loc, const std::string& name, const ContactList& c)
+{
+    h5::Handle g = h5::Group(loc, name);
+    h5::SetAttr(g.Id(), "history_size", (long long)c.historySize);
+    h5::SetAttr(g.Id(), "keep_geometry", (long long)(c.keepGeometry ? 1 : 0));
+    h5::Write(g.Id(), "key", c.key.data(), {hsize_t(c.key.size())});
+    WriteReals(g.Id(), "history", c.history);
+    std::vector<Real> r;
+    r.reserve(kResultReals * c.result.size());
+    for (const auto& x : c.result)
+    {
+        for (const Vec3* v : {&x.force, &x.torqueI, &x.torqueJ})
+            r.insert(r.end(), {v->x(), v->y(), v->z()});
+        r.insert(r.end(), {x.rollI, x.rollJ});
+    }
+    WriteReals(g.Id(), "result", r);
+    h5::WriteVectors(g.Id(), "point", c.point);
+    std::vector<Real> geo;
+    std::vector<std::uint8_t> feature;
+    for (const auto& x : c.geometry)
+    {
+        geo.push_back(x.overlap);
+        for (const Vec3* v : {&x.normal, &x.point, &x.velocity})
+            geo.insert(geo.end(), {v->x(), v->y(), v->z()});
+        feature.push_back(x.feature);
+    }
+    WriteReals(g.Id(), "geometry", geo);
+    h5::Write(g.Id(), "feature", feature.data(), {hsize_t(feature.size())});
+    h5::Write(g.Id(), "present", c.present.data(), {hsize_t(c.present.size())});
+    h5::Write(g.Id(), "touching", c.touching.data(), {hsize_t(c.touching.size())});
+}
+
+ContactList ReadContacts(hid_t loc, const std::string& name)
+{
+    h5::Handle g = h5::OpenGroup(loc, name);
+    ContactList c;
+    c.historySize = int(h5::GetAttrInt(g.Id(), "history_size"));
+    c.keepGeometry = h5::GetAttrInt(g.Id(), "keep_geometry") != 0;
+    c.key = h5::ReadU64(g.Id(), "key");
+    c.history = h5::ReadReal(g.Id(), "history");
+    const std::vector<Real> r = h5::ReadReal(g.Id(), "result");
+    Require(r.size() == kResultReals * c.key.size() && c.history.size() == c.key.size() * c.historySize,
+            "checkpoint: contact list '", name, "' is inconsistent");
+    c.result.resize(c.key.size());
+    for (std::size_t k = 0; k < c.key.size(); ++k)
+    {
+        const Real* x = &r[kResultReals * k];
+        c.result[k].force = Vec3(x[0], x[1], x[2]);
+        c.result[k].torqueI = Vec3(x[3], x[4], x[5]);
+        c.result[k].torqueJ = Vec3(x[6], x[7], x[8]);
+        c.result[k].rollI = x[9];
+        c.result[k].rollJ = x[10];
+    }
+    c.point = h5::ReadVectors(g.Id(), "point");
+    const std::vector<Real> geo = h5::ReadReal(g.Id(), "geometry");
+    const std::vector<std::uint8_t> feature = h5::ReadU8(g.Id(), "feature");
+    c.geometry.resize(feature.size());
+    for (std::size_t k = 0; k < feature.size(); ++k)
+    {
+        const Real* x = &geo[kGeometryReals * k];
+        c.geometry[k].overlap = x[0];
+        c.geometry[k].normal = Vec3(x[1], x[2], x[3]);
+        c.geometry[k].point = Vec3(x[4], x[5], x[6]);
+        c.geometry[k].velocity = Vec3(x[7], x[8], x[9]);
+        c.geometry[k].feature = feature[k];
+    }
+    c.present = h5::ReadU8(g.Id(), "present");
+    c.touching = h5::ReadU8(g.Id(), "touching");
+    return c;
+}
+} // namespace
+
+void WriteCheckpoint(const std::string& path, const CheckpointData& d)
+{
+    const std::string tmp = path + ".tmp";
+    {
+        h5::File f(tmp, h5::Mode::Create);
+        const hid_t root = f.Id();
+        h5::SetAttr(root, "scene", d.sceneText);
+        h5::SetAttr(root, "result", d.resultPath);
+        h5::SetAttr(root, "records", (long long)d.records);
+        const GranularWorld::Checkpoint& w = d.world;
+        h5::Handle g = h5::Group(root, "granular");
+        h5::SetAttr(g.Id(), "time", w.time);
+        h5::SetAttr(g.Id(), "step", (long long)w.step);
+        h5::SetAttr(g.Id(), "rebuilds", (long long)w.rebuilds);
+        h5::SetAttr(g.Id(), "steps_since_rebuild", (long long)w.stepsSinceRebuild);
+        h5::SetAttr(g.Id(), "wall_overflow", (long long)(w.wallOverflow ? 1 : 0));
+        h5::WriteVectors(g.Id(), "position", w.position);
+        h5::WriteQuaternions(g.Id(), "orientation", w.orientation);
+        h5::WriteVectors(g.Id(), "velocity", w.velocity);
+        h5::WriteVectors(g.Id(), "angular_momentum", w.angularMomentum);
+        h5::WriteVectors(g.Id(), "angular_velocity", w.angularVelocity);
+        h5::WriteVectors(g.Id(), "contact_velocity", w.contactVelocity);
+        h5::WriteVectors(g.Id(), "contact_angular_velocity", w.contactAngularVelocity);
+        h5::WriteVectors(g.Id(), "force", w.force);
+        h5::WriteVectors(g.Id(), "torque", w.torque);
+        h5::WriteVectors(g.Id(), "external_force", w.externalForce);
+        h5::WriteVectors(g.Id(), "reference", w.reference);
+        WriteReals(g.Id(), "rolling_moment", w.rollingMoment);
+        WriteReals(g.Id(), "wall_motion", w.wallMotion);
+        WriteContacts(g.Id(), "pairs", w.pairs);
+        WriteContacts(g.Id(), "walls", w.walls);
+        WriteReals(root, "rigid", d.rigid);
+        WriteReals(root, "rig", d.rig);
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+CheckpointData ReadCheckpoint(const std::string& path)
+{
+    Require(std::filesystem::is_regular_file(path), "checkpoint '", path, "' does not exist");
+    h5::File f(path, h5::Mode::ReadOnly);
+    const hid_t root = f.Id();
+    Require(h5::Exists(root, "granular"), "'", path, "' is not a grit checkpoint (no /granular group)");
+    CheckpointData d;
+    d.sceneText = h5::GetAttrString(root, "scene");
+    d.resultPath = h5::GetAttrString(root, "result");
+    d.records = std::size_t(h5::GetAttrInt(root, "records"));
+    h5::Handle g = h5::OpenGroup(root, "granular");
+    GranularWorld::Checkpoint& w = d.world;
+    w.time = h5::GetAttrReal(g.Id(), "time");
+    w.step = std::uint64_t(h5::GetAttrInt(g.Id(), "step"));
+    w.rebuilds = std::size_t(h5::GetAttrInt(g.Id(), "rebuilds"));
+    w.stepsSinceRebuild = std::size_t(h5::GetAttrInt(g.Id(), "steps_since_rebuild"));
+    w.wallOverflow = h5::GetAttrInt(g.Id(), "wall_overflow") != 0;
+    w.position = h5::ReadVectors(g.Id(), "position");
+    w.orientation = h5::ReadQuaternions(g.Id(), "orientation");
+    w.velocity = h5::ReadVectors(g.Id(), "velocity");
+    w.angularMomentum = h5::ReadVectors(g.Id(), "angular_momentum");
+    w.angularVelocity = h5::ReadVectors(g.Id(), "angular_velocity");
+    w.contactVelocity = h5::ReadVectors(g.Id(), "contact_velocity");
+    w.contactAngularVelocity = h5::ReadVectors(g.Id(), "contact_angular_velocity");
+    w.force = h5::ReadVectors(g.Id(), "force");
+    w.torque = h5::ReadVectors(g.Id(), "torque");
+    w.externalForce = h5::ReadVectors(g.Id(), "external_force");
+    w.reference = h5::ReadVectors(g.Id(), "reference");
+    w.rollingMoment = h5::ReadReal(g.Id(), "rolling_moment");
+    w.wallMotion = h5::ReadReal(g.Id(), "wall_motion");
+    w.pairs = ReadContacts(g.Id(), "pairs");
+    w.walls = ReadContacts(g.Id(), "walls");
+    d.rigid = h5::ReadReal(root, "rigid");
+    d.rig = h5::ReadReal(root, "rig");
+    return d;
+}
+
+} // namespace grit

@@ -1,0 +1,27 @@
+// Checkpoints: the full state of a run in one HDF5 file, enough to continue it bitwise.
+#pragma once
+
+#include "granular/World.h"
+
+#include <string>
+#include <vector>
+
+namespace grit
+{
+
+struct CheckpointData
+{
+    std::string sceneText;   ///< resolved scene of the run (a resume must use the same)
+    std::string resultPath;  ///< the run's result file
+    std::size_t records = 0; ///< timeseries rows written up to this point
+    GranularWorld::Checkpoint world;
+    std::vector<Real> rigid; ///< RigidWorld::SaveState (empty without rigid bodies)
+    std::vector<Real> rig;   ///< WheelRig::SaveState (empty without a wheel)
+};
+
+/// Writes atomically: a temporary file renamed over `path`, so an interrupted write keeps the
+/// previous checkpoint.
+void WriteCheckpoint(const std::string& path, const CheckpointData& data);
+CheckpointData ReadCheckpoint(const std::string& path);
+
+} // namespace grit

@@ -1,0 +1,341 @@
+#include "io/H5.h"
+
+#include "core/Error.h"
+
+namespace grit::h5
+{
+
+namespace
+{
+std::string NameOf(hid_t loc)
+{
+    char buf[512] = {0};
+    H5Iget_name(loc, buf, sizeof buf);
+    char file[512] = {0};
+    H5Fget_name(loc, file, sizeof file);
+    return std::string(file) + ":" + buf;
+}
+
+// HDF5 prints its own error stack unless told not to; grit reports errors itself.
+struct Quiet
+{
+    Quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+const Quiet kQuiet;
+
+template <typename T> hid_t TypeOf();
+template <> hid_t TypeOf<Real>()
+{
+    return H5T_NATIVE_DOUBLE;
+}
+template <> hid_t TypeOf<std::uint64_t>()
+{
+    return H5T_NATIVE_UINT64;
+}
+template <> hid_t TypeOf<std::uint32_t>()
+{
+    return H5T_NATIVE_UINT32;
+}
+template <> hid_t TypeOf<std::uint8_t>()
+{
+    return H5T_NATIVE_UINT8;
+}
+
+template <typename T>
+void WriteT(hid_t loc, const std::string& name, const T* data, const std::vector<hsize_t>& dims)
+{
+    if (Exists(loc, name)) Delete(loc, name);
+    Handle space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+    Handle set(H5Dcreate2(loc, name.c_str(), TypeOf<T>(), space.Id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+               H5Dclose);
+    Require(set.Valid(), "HDF5: cannot create dataset '", name, "' in ", NameOf(loc));
+    hsize_t n = 1;
+    for (hsize_t d : dims)
+        n *= d;
+    if (n > 0)
+        Require(H5Dwrite(set.Id(), TypeOf<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0,
+                "HDF5: cannot write '", name, "' in ", NameOf(loc));
+}
+
+template <typename T> std::vector<T> ReadT(hid_t loc, const std::string& name, std::vector<hsize_t>* dims)
+{
+    Handle set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+    Require(set.Valid(), "HDF5: no dataset '", name, "' in ", NameOf(loc));
+    Handle space(H5Dget_space(set.Id()), H5Sclose);
+    const int rank = H5Sget_simple_extent_ndims(space.Id());
+    std::vector<hsize_t> d(std::size_t(std::max(rank, 0)));
+    H5Sget_simple_extent_dims(space.Id(), d.data(), nullptr);
+    hsize_t n = 1;
+    for (hsize_t x : d)
+        n *= x;
+    std::vector<T> out(n);
+    if (n > 0)
+        Require(H5Dread(set.Id(), TypeOf<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) >= 0,
+                "HDF5: cannot read '", name, "' in ", NameOf(loc));
+    if (dims) *dims = d;
+    return out;
+}
+} // namespace
+
+Handle& Handle::operator=(Handle&& o) noexcept
+{
+    if (this != &o)
+    {
+        Reset();
+        mId = o.mId;
+        mClose = o.mClose;
+        o.mId = -1;
+    }
+    return *this;
+}
+
+void Handle::Reset()
+{
+    if (mId >= 0 && mClose) mClose(mId);
+    mId = -1;
+}
+
+File::File(const std::string& path, Mode mode) : mPath(path)
+{
+    hid_t id = -1;
+    if (mode == Mode::Create)
+        id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    else
+        id = H5Fopen(path.c_str(), mode == Mode::ReadOnly ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
+    Require(id >= 0, "HDF5: cannot ", mode == Mode::Create ? "create" : "open", " file '", path, "'");
+    mFile = Handle(id, H5Fclose);
+}
+
+void File::Flush()
+{
+    Require(H5Fflush(mFile.Id(), H5F_SCOPE_GLOBAL) >= 0, "HDF5: cannot flush '", mPath, "'");
+}
+
+bool Exists(hid_t loc, const std::string& path)
+{
+    // Check each prefix: H5Lexists fails on a missing intermediate group.
+    std::size_t pos = 0;
+    while (true)
+    {
+        const std::size_t slash = path.find('/', pos + 1);
+        const std::string part = path.substr(0, slash);
+        if (!part.empty() && part != "/" && H5Lexists(loc, part.c_str(), H5P_DEFAULT) <= 0) return false;
+        if (slash == std::string::npos) return true;
+        pos = slash;
+    }
+}
+
+Handle Group(hid_t loc, const std::string& path)
+{
+    if (Exists(loc, path)) return OpenGroup(loc, path);
+    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+    H5Pset_create_intermediate_group(lcpl.Id(), 1);
+    Handle g(H5Gcreate2(loc, path.c_str(), lcpl.Id(), H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Require(g.Valid(), "HDF5: cannot create group '", path, "' in ", NameOf(loc));
+    return g;
+}
+
+Handle OpenGroup(hid_t loc, const std::string& path)
+{
+    Handle g(H5Gopen2(loc, path.c_str(), H5P_DEFAULT), H5Gclose);
+    Require(g.Valid(), "HDF5: no group '", path, "' in ", NameOf(loc));
+    return g;
+}
+
+void Delete(hid_t loc, const std::string& path)
+{
+    Require(H5Ldelete(loc, path.c_str(), H5P_DEFAULT) >= 0, "HDF5: cannot delete '", path, "'");
+}
+
+void Write(hid_t l, const std::string& n, const Real* d, const std::vector<hsize_t>& s)
+{
+    WriteT(l, n, d, s);
+}
+void Write(hid_t l, const std::string& n, const std::uint64_t* d, const std::vector<hsize_t>& s)
+{
+    WriteT(l, n, d, s);
+}
+void Write(hid_t l, const std::string& n, const std::uint32_t* d, const std::vector<hsize_t>& s)
+{
+    WriteT(l, n, d, s);
+}
+void Write(hid_t l, const std::string& n, const std::uint8_t* d, const std::vector<hsize_t>& s)
+{
+    WriteT(l, n, d, s);
+}
+std::vector<Real> ReadReal(hid_t l, const std::string& n, std::vector<hsize_t>* d)
+{
+    return ReadT<Real>(l, n, d);
+}
+std::vector<std::uint64_t> ReadU64(hid_t l, const std::string& n)
+{
+    return ReadT<std::uint64_t>(l, n, nullptr);
+}
+std::vector<std::uint32_t> ReadU32(hid_t l, const std::string& n)
+{
+    return ReadT<std::uint32_t>(l, n, nullptr);
+}
+std::vector<std::uint8_t> ReadU8(hid_t l, const std::string& n)
+{
+    return ReadT<std::uint8_t>(l, n, nullptr);
+}
+
+void WriteVectors(hid_t loc, const std::string& name, const std::vector<Vec3>& v)
+{
+    std::vector<Real> flat;
+    flat.reserve(3 * v.size());
+    for (const auto& x : v)
+        flat.insert(flat.end(), {x.x(), x.y(), x.z()});
+    Write(loc, name, flat.data(), {hsize_t(v.size()), 3});
+}
+
+std::vector<Vec3> ReadVectors(hid_t loc, const std::string& name)
+{
+    const std::vector<Real> f = ReadReal(loc, name);
+    std::vector<Vec3> out(f.size() / 3);
+    for (std::size_t k = 0; k < out.size(); ++k)
+        out[k] = Vec3(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
+    return out;
+}
+
+void WriteQuaternions(hid_t loc, const std::string& name, const std::vector<Quat>& q)
+{
+    std::vector<Real> flat;
+    flat.reserve(4 * q.size());
+    for (const auto& x : q)
+        flat.insert(flat.end(), {x.w(), x.x(), x.y(), x.z()});
+    Write(loc, name, flat.data(), {hsize_t(q.size()), 4});
+}
+
+std::vector<Quat> ReadQuaternions(hid_t loc, const std::string& name)
+{
+    const std::vector<Real> f = ReadReal(loc, name);
+    std::vector<Quat> out;
+    out.reserve(f.size() / 4);
+    for (std::size_t k = 0; k + 3 < f.size(); k += 4)
+        out.emplace_back(f[k], f[k + 1], f[k + 2], f[k + 3]);
+    return out;
+}
+
+void CreateAppendable(hid_t loc, const std::string& name, hsize_t chunk)
+{
+    const hsize_t zero = 0, unlimited = H5S_UNLIMITED;
+    Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
+    Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    H5Pset_chunk(props.Id(), 1, &chunk);
+    Handle set(
+        H5Dcreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space.Id(), H5P_DEFAULT, props.Id(), H5P_DEFAULT),
+        H5Dclose);
+    Require(set.Valid(), "HDF5: cannot create dataset '", name, "' in ", NameOf(loc));
+}
+
+hsize_t Length(hid_t loc, const std::string& name)
+{
+    Handle set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+    Require(set.Valid(), "HDF5: no dataset '", name, "' in ", NameOf(loc));
+    Handle space(H5Dget_space(set.Id()), H5Sclose);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space.Id(), &n, nullptr);
+    return n;
+}
+
+void Append(hid_t loc, const std::string& name, const std::vector<Real>& values)
+{
+    if (values.empty()) return;
+    Handle set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+    Require(set.Valid(), "HDF5: no dataset '", name, "' in ", NameOf(loc));
+    hsize_t n = 0;
+    {
+        Handle space(H5Dget_space(set.Id()), H5Sclose);
+        H5Sget_simple_extent_dims(space.Id(), &n, nullptr);
+    }
+    const hsize_t grown = n + values.size(), count = values.size();
+    Require(H5Dset_extent(set.Id(), &grown) >= 0, "HDF5: cannot extend '", name, "'");
+    Handle file(H5Dget_space(set.Id()), H5Sclose);
+    H5Sselect_hyperslab(file.Id(), H5S_SELECT_SET, &n, nullptr, &count, nullptr);
+    Handle mem(H5Screate_simple(1, &count, nullptr), H5Sclose);
+    Require(H5Dwrite(set.Id(), H5T_NATIVE_DOUBLE, mem.Id(), file.Id(), H5P_DEFAULT, values.data()) >= 0,
+            "HDF5: cannot append to '", name, "'");
+}
+
+void Truncate(hid_t loc, const std::string& name, hsize_t n)
+{
+    Handle set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+    Require(set.Valid() && H5Dset_extent(set.Id(), &n) >= 0, "HDF5: cannot truncate '", name, "'");
+}
+
+void SetAttr(hid_t loc, const std::string& name, const std::string& value)
+{
+    if (H5Aexists(loc, name.c_str()) > 0) H5Adelete(loc, name.c_str());
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.Id(), std::max<std::size_t>(1, value.size()));
+    H5Tset_cset(type.Id(), H5T_CSET_UTF8);
+    H5Tset_strpad(type.Id(), H5T_STR_NULLPAD);
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle a(H5Acreate2(loc, name.c_str(), type.Id(), space.Id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    Require(a.Valid(), "HDF5: cannot create attribute '", name, "' on ", NameOf(loc));
+    const std::string padded = value.empty() ? std::string(1, '\0') : value;
+    H5Awrite(a.Id(), type.Id(), padded.data());
+}
+
+namespace
+{
+template <typename T> void SetNumberAttr(hid_t loc, const std::string& name, T value, hid_t type)
+{
+    if (H5Aexists(loc, name.c_str()) > 0) H5Adelete(loc, name.c_str());
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle a(H5Acreate2(loc, name.c_str(), type, space.Id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    Require(a.Valid(), "HDF5: cannot create attribute '", name, "' on ", NameOf(loc));
+    H5Awrite(a.Id(), type, &value);
+}
+template <typename T> T GetNumberAttr(hid_t loc, const std::string& name, hid_t type)
+{
+    Handle a(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
+    Require(a.Valid(), "HDF5: no attribute '", name, "' on ", NameOf(loc));
+    T v{};
+    H5Aread(a.Id(), type, &v);
+    return v;
+}
+} // namespace
+
+void SetAttr(hid_t loc, const std::string& name, Real value)
+{
+    SetNumberAttr(loc, name, value, H5T_NATIVE_DOUBLE);
+}
+void SetAttr(hid_t loc, const std::string& name, long long value)
+{
+    SetNumberAttr(loc, name, value, H5T_NATIVE_LLONG);
+}
+Real GetAttrReal(hid_t loc, const std::string& name)
+{
+    return GetNumberAttr<Real>(loc, name, H5T_NATIVE_DOUBLE);
+}
+long long GetAttrInt(hid_t loc, const std::string& name)
+{
+    return GetNumberAttr<long long>(loc, name, H5T_NATIVE_LLONG);
+}
+
+bool HasAttr(hid_t loc, const std::string& name)
+{
+    return H5Aexists(loc, name.c_str()) > 0;
+}
+
+std::string GetAttrString(hid_t loc, const std::string& name)
+{
+    Handle a(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
+    Require(a.Valid(), "HDF5: no attribute '", name, "' on ", NameOf(loc));
+    Handle type(H5Aget_type(a.Id()), H5Tclose);
+    Require(H5Tget_class(type.Id()) == H5T_STRING && !H5Tis_variable_str(type.Id()), "HDF5: attribute '",
+            name, "' is not a fixed-length string");
+    std::string s(H5Tget_size(type.Id()), '\0');
+    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.Id(), s.size());
+    H5Tset_strpad(mem.Id(), H5T_STR_NULLPAD);
+    H5Tset_cset(mem.Id(), H5Tget_cset(type.Id())); // HDF5 does not convert between character sets
+    Require(H5Aread(a.Id(), mem.Id(), s.data()) >= 0, "HDF5: cannot read attribute '", name, "'");
+    while (!s.empty() && s.back() == '\0')
+        s.pop_back();
+    return s;
+}
+
+} // namespace grit::h5

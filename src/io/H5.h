@@ -1,0 +1,95 @@
+// A thin RAII layer over the HDF5 C API: files, groups, fixed and appendable datasets, attributes.
+// Every failure throws a GritError naming the file and the object.
+#pragma once
+
+#include "core/Types.h"
+
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace grit::h5
+{
+
+/// An owned hid_t closed by the matching H5?close.
+class Handle
+{
+public:
+    Handle() = default;
+    Handle(hid_t id, herr_t (*close)(hid_t)) : mId(id), mClose(close) {}
+    ~Handle() { Reset(); }
+    Handle(Handle&& o) noexcept : mId(o.mId), mClose(o.mClose) { o.mId = -1; }
+    Handle& operator=(Handle&& o) noexcept;
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    hid_t Id() const { return mId; }
+    bool Valid() const { return mId >= 0; }
+    void Reset();
+
+private:
+    hid_t mId = -1;
+    herr_t (*mClose)(hid_t) = nullptr;
+};
+
+enum class Mode
+{
+    Create,   ///< truncate or create
+    ReadOnly, ///< open existing
+    ReadWrite ///< open existing for appending
+};
+
+class File
+{
+public:
+    File(const std::string& path, Mode mode);
+    hid_t Id() const { return mFile.Id(); }
+    const std::string& Path() const { return mPath; }
+    /// Writes everything buffered to disk (what a killed run keeps).
+    void Flush();
+    void Close() { mFile.Reset(); }
+
+private:
+    std::string mPath;
+    Handle mFile;
+};
+
+bool Exists(hid_t loc, const std::string& path);
+/// Opens a group, creating it (and its parents) when absent.
+Handle Group(hid_t loc, const std::string& path);
+Handle OpenGroup(hid_t loc, const std::string& path);
+void Delete(hid_t loc, const std::string& path);
+
+/// Fixed-size datasets: `dims` gives the shape (e.g. {n, 3}); data is row-major.
+void Write(hid_t loc, const std::string& name, const Real* data, const std::vector<hsize_t>& dims);
+void Write(hid_t loc, const std::string& name, const std::uint64_t* data, const std::vector<hsize_t>& dims);
+void Write(hid_t loc, const std::string& name, const std::uint32_t* data, const std::vector<hsize_t>& dims);
+void Write(hid_t loc, const std::string& name, const std::uint8_t* data, const std::vector<hsize_t>& dims);
+/// Reads a whole dataset; `dims` receives its shape.
+std::vector<Real> ReadReal(hid_t loc, const std::string& name, std::vector<hsize_t>* dims = nullptr);
+std::vector<std::uint64_t> ReadU64(hid_t loc, const std::string& name);
+std::vector<std::uint32_t> ReadU32(hid_t loc, const std::string& name);
+std::vector<std::uint8_t> ReadU8(hid_t loc, const std::string& name);
+
+/// n x 3 datasets of vectors and n x 4 of quaternions (w, x, y, z).
+void WriteVectors(hid_t loc, const std::string& name, const std::vector<Vec3>& v);
+std::vector<Vec3> ReadVectors(hid_t loc, const std::string& name);
+void WriteQuaternions(hid_t loc, const std::string& name, const std::vector<Quat>& q);
+std::vector<Quat> ReadQuaternions(hid_t loc, const std::string& name);
+
+/// A one-dimensional double dataset that grows by appending (chunked, unlimited).
+void CreateAppendable(hid_t loc, const std::string& name, hsize_t chunk);
+void Append(hid_t loc, const std::string& name, const std::vector<Real>& values);
+/// Cuts an appendable dataset to its first `n` values.
+void Truncate(hid_t loc, const std::string& name, hsize_t n);
+hsize_t Length(hid_t loc, const std::string& name);
+
+void SetAttr(hid_t loc, const std::string& name, const std::string& value);
+void SetAttr(hid_t loc, const std::string& name, Real value);
+void SetAttr(hid_t loc, const std::string& name, long long value);
+bool HasAttr(hid_t loc, const std::string& name);
+std::string GetAttrString(hid_t loc, const std::string& name);
+Real GetAttrReal(hid_t loc, const std::string& name);
+long long GetAttrInt(hid_t loc, const std::string& name);
+
+} // namespace grit::h5

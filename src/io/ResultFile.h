@@ -1,0 +1,92 @@
+// The HDF5 result of a run: /timeseries (one growing dataset per column), /snapshots/<n> (particles
+// and rigid meshes), /summary, and the run's attributes; plus an XDMF file beside it for ParaView.
+// Records are buffered and flushed every few records, so a killed run keeps what was flushed.
+#pragma once
+
+#include "core/TriangleMesh.h"
+#include "granular/ParticleStore.h"
+#include "io/H5.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace grit
+{
+
+/// Attributes of the root group.
+struct RunInfo
+{
+    std::string sceneFile, sceneText; ///< the scene as given, and its resolved YAML
+    int threads = 1;
+    Real timeStep = 0, rayleighFraction = 0; ///< s, and as a fraction of the Rayleigh step
+};
+
+/// A rigid mesh drawn in a snapshot: body-frame mesh placed at a pose.
+struct PlacedMesh
+{
+    std::string name;
+    const TriangleMesh* mesh = nullptr;
+    Vec3 position = Vec3::Zero();
+    Quat orientation = Quat::Identity();
+};
+
+/// One summary entry: a quantity's mean and standard deviation over the window.
+struct SummaryEntry
+{
+    std::string quantity;
+    Real mean = 0, std = 0;
+    std::size_t samples = 0;
+};
+
+class ResultFile
+{
+public:
+    /// Creates `path` (and the XDMF file beside it, same name with .xmf).
+    ResultFile(const std::string& path, const std::vector<std::string>& columns, const RunInfo& info);
+    /// Reopens an existing result to continue a run: keeps the first `records` timeseries rows and
+    /// the snapshots taken at or before `step`, and drops the rest (written after the checkpoint).
+    ResultFile(const std::string& path, const std::vector<std::string>& columns, std::size_t records,
+               std::uint64_t step);
+
+    /// Buffers one timeseries row (same order as the columns); flushes every `flushEvery` rows.
+    void Add(const std::vector<Real>& row);
+    void SetFlushEvery(std::size_t n) { mFlushEvery = n; }
+    /// Writes buffered rows and flushes the file to disk.
+    void Flush();
+    std::size_t Records() const { return mRecords + mBuffer.size(); }
+
+    /// Writes /snapshots/<n> for the particles and meshes at `step`/`time` (s); rewrites the XDMF.
+    void Snapshot(std::uint64_t step, Real time, const ParticleStore& p,
+                  const std::vector<PlacedMesh>& meshes);
+    /// Writes /summary (replacing an earlier one): window description and entries.
+    void Summary(const std::string& window, const std::vector<SummaryEntry>& entries);
+    /// Sets a root attribute (e.g. wall time, status).
+    void SetAttribute(const std::string& name, const std::string& value);
+    void SetAttribute(const std::string& name, Real value);
+    const std::string& Path() const { return mFile->Path(); }
+
+private:
+    struct SnapshotInfo
+    {
+        std::uint64_t step;
+        Real time;
+        std::size_t clumps, spheres;
+        std::vector<std::pair<std::string, std::size_t>> meshes; // name, triangle count
+        std::vector<std::size_t> vertices;
+    };
+    void WriteXdmf() const;
+
+    std::unique_ptr<h5::File> mFile;
+    std::string mXdmfPath;
+    std::vector<std::string> mColumns;
+    std::vector<std::vector<Real>> mBuffer;
+    std::size_t mRecords = 0, mFlushEvery = 10;
+    std::vector<SnapshotInfo> mSnapshots;
+};
+
+/// Version text "grit <version> (<git commit>)" built into this binary.
+std::string GritVersion();
+std::string GritCommit();
+
+} // namespace grit

@@ -1,0 +1,191 @@
+#include "scene/BedFactory.h"
+
+#include "core/Error.h"
+#include "core/Log.h"
+#include "granular/BedFill.h"
+#include "scene/SceneBuild.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace grit
+{
+
+namespace
+{
+// Settles `w` for at most `maxTime` (s), stopping once its kinetic energy is below `energy` (J);
+// returns true when it got there.
+bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what,
+            const std::function<void(const std::string&)>& progress)
+{
+    const std::size_t chunk = std::max<std::size_t>(1, std::size_t(0.01 / w.TimeStep()));
+    const std::size_t total = std::size_t(std::ceil(maxTime / w.TimeStep()));
+    for (std::size_t done = 0; done < total;)
+    {
+        const std::size_t n = std::min(chunk, total - done);
+        w.Step(n);
+        done += n;
+        const Real ke = w.KineticEnergy();
+        if (progress)
+        {
+            char line[160];
+            std::snprintf(line, sizeof line, "%s: t = %.3f s, kinetic energy %.3e J (target %.3e J)",
+                          what.c_str(), Real(done) * w.TimeStep(), ke, energy);
+            progress(line);
+        }
+        if (energy > 0 && ke < energy) return true;
+    }
+    return false;
+}
+
+std::vector<std::unique_ptr<Wall>> BinWalls(const BedSpec& b, MaterialId mat)
+{
+    // Open top: the sides reach well above the bed so nothing leaves the bin.
+    return MakeBoxWalls(b.lo, Vec3(b.hi.x(), b.hi.y(), b.hi.z() + 10.0), mat, false);
+}
+SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled);
+} // namespace
+
+Real BedSurface(const BedSpec& b, const ParticleStore& p, Real* rms)
+{
+    // Columns about 2 cm wide, keeping clear of the side walls by one column.
+    const Vec3 ext = b.hi - b.lo;
+    const int nx = std::max(1, int(ext.x() / 0.02)), ny = std::max(1, int(ext.y() / 0.02));
+    const Vec3 margin(ext.x() / nx, ext.y() / ny, 0);
+    return SurfaceHeight(p, b.lo + margin, b.hi - margin, std::max(1, nx - 2), std::max(1, ny - 2), rms);
+}
+
+namespace
+{
+SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled)
+{
+    const ParticleStore& p = w.Particles();
+    SavedBed out;
+    out.settled = settled;
+    out.position = p.position;
+    out.orientation = p.orientation;
+    out.velocity = p.velocity;
+    out.angularVelocity = p.angularVelocity;
+    out.templateId.assign(p.templateId.begin(), p.templateId.end());
+    out.scale = p.scale;
+    out.material = b.material;
+    out.section = b.sectionText;
+    out.kineticEnergy = w.KineticEnergy();
+    out.surface = BedSurface(b, p, &out.flatness);
+    Real mass = 0;
+    for (Real m : p.mass)
+        mass += m;
+    // Bulk density over the bin's floor area up to the mean surface height.
+    out.bulkDensity = mass / ((b.hi.x() - b.lo.x()) * (b.hi.y() - b.lo.y()) * (out.surface - b.lo.z()));
+    return out;
+}
+} // namespace
+
+SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>& progress)
+{
+    Require(s.bed.has_value(), s.file, ": bed: the scene has no 'bed' section");
+    const BedSpec& b = *s.bed;
+    const Real blockLength = (b.hi.x() - b.lo.x()) / b.blocks;
+
+    // 1. One block, periodic along x, with a floor and the two side walls.
+    WorldSettings ws = MakeWorldSettings(s);
+    ws.domain.periodic[0] = b.blocks > 1;
+    ws.domain.lo = b.lo;
+    ws.domain.hi = Vec3(b.lo.x() + blockLength, b.hi.y(), b.hi.z());
+    GranularWorld block(ws);
+    ConfigureSoil(s, block);
+    const MaterialId wallMat = block.Materials().Find(b.wallMaterial);
+    block.AddWall(std::make_unique<PlaneWall>(b.lo, Vec3::UnitZ(), wallMat));
+    block.AddWall(std::make_unique<PlaneWall>(b.lo, Vec3::UnitY(), wallMat));
+    block.AddWall(std::make_unique<PlaneWall>(b.hi, -Vec3::UnitY(), wallMat));
+    if (b.blocks == 1)
+    {
+        block.AddWall(std::make_unique<PlaneWall>(b.lo, Vec3::UnitX(), wallMat));
+        block.AddWall(std::make_unique<PlaneWall>(b.hi, -Vec3::UnitX(), wallMat));
+    }
+    LatticeFill fill;
+    fill.lo = b.lo;
+    fill.hi = Vec3(b.lo.x() + blockLength, b.hi.y(), b.lo.z() + b.fillHeight);
+    fill.count = std::size_t(1) << 40;
+    fill.templateId = TemplateIndex(s, b.templateName);
+    fill.material = block.Materials().Find(b.material);
+    if (const ScaleDistribution* d = FindDistribution(s, b.distribution)) fill.scale = *d;
+    fill.seed = b.seed;
+    const std::size_t placed = FillLattice(block, fill);
+    block.SetTimeStepFraction(b.timeStepFraction);
+    if (progress)
+        progress("bed: " + std::to_string(placed) + " clumps in one block of " + std::to_string(blockLength) +
+                 " m, dt = " + std::to_string(block.TimeStep()) + " s");
+    if (b.blocks == 1) // no tiling: the block is the bed, settled in its closed bin
+        return Collect(block, b, Settle(block, b.maxSettleTime, b.kineticEnergy, "bed", progress));
+    Settle(block, b.blockSettleTime, 0, "bed block", progress);
+
+    // 2. Tile it. Positions are wrapped into the block; clumps that would cut the bin's end walls are
+    // left out (a thin layer at the two ends), so the tiled bed starts without wall overlaps.
+    GranularWorld bed(MakeWorldSettings(s));
+    ConfigureSoil(s, bed);
+    for (auto& wall : BinWalls(b, wallMat))
+        bed.AddWall(std::move(wall));
+    const ParticleStore& p = block.Particles();
+    const Domain& dom = block.Settings().domain;
+    for (int t = 0; t < b.blocks; ++t)
+        for (std::size_t c = 0; c < p.ClumpCount(); ++c)
+        {
+            const Vec3 x = dom.Wrap(p.position[c]) + Vec3(t * blockLength, 0, 0);
+            const Real reach = block.Template(p.templateId[c]).BoundingRadius() * p.scale[c];
+            if (x.x() - reach < b.lo.x() || x.x() + reach > b.hi.x()) continue;
+            bed.AddClump(p.templateId[c], x, p.orientation[c], p.scale[c], p.material[c], p.velocity[c],
+                         p.angularVelocity[c]);
+        }
+    bed.SetTimeStepFraction(b.timeStepFraction);
+    const bool settled = Settle(bed, b.maxSettleTime, b.kineticEnergy, "bed (tiled)", progress);
+    if (!settled)
+        Log(LogLevel::Warning, s.file, ": bed: kinetic energy ", bed.KineticEnergy(),
+            " J still above bed.kinetic_energy = ", b.kineticEnergy,
+            " J after bed.max_settle_time = ", b.maxSettleTime, " s; saved as not settled");
+    return Collect(bed, b, settled);
+}
+
+SavedBed ObtainBed(const Scene& s, const std::function<void(const std::string&)>& progress)
+{
+    Require(s.bed.has_value(), s.file, ": bed: the scene has no 'bed' section");
+    const BedSpec& b = *s.bed;
+    if (std::filesystem::exists(b.file))
+    {
+        SavedBed bed = LoadBed(b.file);
+        Require(
+            bed.section == b.sectionText, s.file, ": bed.file: '", b.file,
+            "' was built from a different 'bed' section; delete it (or point bed.file elsewhere) to build "
+            "this one");
+        return bed;
+    }
+    SavedBed bed = BuildBed(s, progress);
+    SaveBed(b.file, bed);
+    if (progress) progress("bed saved to " + b.file + ": " + DescribeBed(bed));
+    return bed;
+}
+
+void PlaceBed(const Scene& s, const SavedBed& bed, GranularWorld& w)
+{
+    const MaterialId mat = w.Materials().Find(bed.material);
+    for (std::size_t c = 0; c < bed.position.size(); ++c)
+    {
+        Require(bed.templateId[c] < s.templates.size(), s.file, ": bed file: template index out of range");
+        w.AddClump(bed.templateId[c], bed.position[c], bed.orientation[c], bed.scale[c], mat, bed.velocity[c],
+                   bed.angularVelocity[c]);
+    }
+}
+
+std::string DescribeBed(const SavedBed& b)
+{
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%zu clumps, bulk density %.1f kg/m^3, surface height %.4f m, flatness %.4f m rms, kinetic "
+                  "energy %.3e J%s",
+                  b.position.size(), b.bulkDensity, b.surface, b.flatness, b.kineticEnergy,
+                  b.settled ? "" : " (NOT settled)");
+    return line;
+}
+
+} // namespace grit

@@ -1,0 +1,146 @@
+#include "scene/Results.h"
+
+#include "core/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace grit
+{
+
+int Table::Column(const std::string& name) const
+{
+    for (std::size_t k = 0; k < columns.size(); ++k)
+        if (columns[k] == name) return int(k);
+    return -1;
+}
+
+namespace
+{
+// Rows inside [lo, hi] of the window column ("time" or "wheel_x").
+std::vector<std::size_t> WindowRows(const Table& t, const std::string& by, Real lo, Real hi)
+{
+    const int c = t.Column(by);
+    std::vector<std::size_t> rows;
+    if (c < 0) return rows;
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+        if (t.rows[r][c] >= lo && t.rows[r][c] <= hi) rows.push_back(r);
+    return rows;
+}
+
+void MeanStd(const Table& t, int c, const std::vector<std::size_t>& rows, Real& mean, Real& std)
+{
+    mean = 0;
+    for (std::size_t r : rows)
+        mean += t.rows[r][c];
+    mean /= Real(std::max<std::size_t>(1, rows.size()));
+    Real var = 0;
+    for (std::size_t r : rows)
+        var += (t.rows[r][c] - mean) * (t.rows[r][c] - mean);
+    std = std::sqrt(var / Real(std::max<std::size_t>(1, rows.size())));
+}
+
+std::string WindowText(const std::string& by, Real lo, Real hi)
+{
+    std::ostringstream s;
+    if (lo < -1e299 && hi > 1e299) return "the whole run";
+    s << by << " in [" << lo << ", " << hi << "] " << (by == "time" ? "s" : "m");
+    return s.str();
+}
+} // namespace
+
+std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string& window)
+{
+    const OutputSpec& o = s.output;
+    window = WindowText(o.windowBy, o.windowLo, o.windowHi);
+    const std::vector<std::size_t> rows = WindowRows(t, o.windowBy, o.windowLo, o.windowHi);
+    std::vector<std::string> quantities = {"kinetic_energy", "contacts"};
+    if (s.wheel)
+        quantities = {"net_traction", "gross_traction", "vertical_force", "sinkage", "slip", "motor_torque"};
+    std::vector<SummaryEntry> out;
+    for (const auto& q : quantities)
+    {
+        SummaryEntry e;
+        e.quantity = q;
+        e.samples = rows.size();
+        MeanStd(t, t.Column(q), rows, e.mean, e.std);
+        out.push_back(e);
+    }
+    return out;
+}
+
+std::vector<ExpectResult> Evaluate(const Scene& s, const Table& t)
+{
+    std::vector<ExpectResult> out;
+    for (const auto& e : s.expects)
+    {
+        ExpectResult r;
+        r.spec = e;
+        const int c = t.Column(e.quantity);
+        const std::vector<std::size_t> rows = WindowRows(t, e.windowBy, e.windowLo, e.windowHi);
+        if (c < 0)
+        {
+            std::string known;
+            for (const auto& n : t.columns)
+                known += (known.empty() ? "" : ", ") + n;
+            r.problem = "no timeseries column '" + e.quantity + "' (columns: " + known + ")";
+        }
+        else if (rows.empty())
+            r.problem = "no records inside the window";
+        else
+        {
+            Real mean = 0, std = 0;
+            MeanStd(t, c, rows, mean, std);
+            if (e.stat == "mean")
+                r.got = mean;
+            else if (e.stat == "std")
+                r.got = std;
+            else if (e.stat == "initial")
+                r.got = t.rows[rows.front()][c];
+            else if (e.stat == "final")
+                r.got = t.rows[rows.back()][c];
+            else if (e.stat == "max" || e.stat == "min")
+            {
+                r.got = t.rows[rows.front()][c];
+                for (std::size_t k : rows)
+                    r.got = e.stat == "max" ? std::max(r.got, t.rows[k][c]) : std::min(r.got, t.rows[k][c]);
+            }
+            else // duration: time during which the quantity is non-zero, s
+            {
+                const int tc = t.Column("time");
+                r.got = 0;
+                for (std::size_t k = 1; k < t.rows.size(); ++k)
+                    if (t.rows[k][c] != 0 && std::binary_search(rows.begin(), rows.end(), k))
+                        r.got += t.rows[k][tc] - t.rows[k - 1][tc];
+            }
+            r.pass =
+                std::abs(r.got - e.value) <= std::max(e.tolerance * std::abs(e.value), e.absoluteTolerance);
+        }
+        out.push_back(r);
+    }
+    return out;
+}
+
+std::string FormatExpectations(const std::vector<ExpectResult>& results)
+{
+    std::ostringstream s;
+    for (const auto& r : results)
+    {
+        const ExpectSpec& e = r.spec;
+        char line[512];
+        if (!r.problem.empty())
+            std::snprintf(line, sizeof line, "FAIL  %s (%s): %s\n", e.name.c_str(), e.where.c_str(),
+                          r.problem.c_str());
+        else
+            std::snprintf(line, sizeof line,
+                          "%s  %s: %s of %s expected %.6g, got %.6g (tolerance %.3g rel, %.3g abs)\n",
+                          r.pass ? "PASS" : "FAIL", e.name.c_str(), e.stat.c_str(), e.quantity.c_str(),
+                          e.value, r.got, e.tolerance, e.absoluteTolerance);
+        s << line;
+    }
+    return s.str();
+}
+
+} // namespace grit

@@ -1,0 +1,41 @@
+// What a run's timeseries says: the summary over the measuring window and the scene's expectations.
+#pragma once
+
+#include "io/ResultFile.h"
+#include "scene/Scene.h"
+
+#include <string>
+#include <vector>
+
+namespace grit
+{
+
+/// A timeseries in memory: named columns, one row per record.
+struct Table
+{
+    std::vector<std::string> columns;
+    std::vector<std::vector<Real>> rows;
+    /// Index of a column; -1 when absent.
+    int Column(const std::string& name) const;
+};
+
+/// Means and standard deviations over the scene's summary window: the wheel measurements (net and
+/// gross traction, vertical force, sinkage, slip) when there is a wheel, else kinetic energy and
+/// contact count. `window` receives a description of the window.
+std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string& window);
+
+struct ExpectResult
+{
+    ExpectSpec spec;
+    Real got = 0;
+    bool pass = false;
+    std::string problem; ///< why it could not be evaluated (unknown column, empty window)
+};
+
+/// Evaluates every `expect` entry of the scene on the timeseries.
+std::vector<ExpectResult> Evaluate(const Scene& s, const Table& t);
+
+/// One line per expectation: name, quantity, stat, expected, got, tolerance, PASS/FAIL.
+std::string FormatExpectations(const std::vector<ExpectResult>& results);
+
+} // namespace grit

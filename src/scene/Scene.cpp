@@ -1,0 +1,429 @@
+#include "scene/Scene.h"
+
+#include "core/Error.h"
+#include "scene/SceneBuild.h"
+#include "scene/SceneReader.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace grit
+{
+
+namespace
+{
+void ReadMaterials(const SceneReader& root, Scene& s)
+{
+    for (const auto& [name, r] : root.NamedMaps("materials"))
+    {
+        MaterialProps m;
+        m.name = name;
+        m.rigid = r.Bool("rigid", false);
+        if (!m.rigid)
+        {
+            m.youngsModulus = r.Number("youngs_modulus", Range::Positive(), "Pa");
+            m.poissonRatio = r.Number("poisson_ratio", {0, 0.5, false, true}, "");
+            m.density = r.Number("density", Range::Positive(), "kg/m^3");
+        }
+        else
+        {
+            // A rigid wall material still needs nu for E* (its 1/E term is zero anyway).
+            m.poissonRatio = r.Number("poisson_ratio", {0, 0.5, false, true}, "", 0.0);
+            m.density = r.Number("density", Range::NonNegative(), "kg/m^3", 0.0);
+        }
+        r.Finish();
+        s.materials.push_back(m);
+    }
+}
+
+bool KnownMaterial(const Scene& s, const std::string& name)
+{
+    for (const auto& m : s.materials)
+        if (m.name == name) return true;
+    return false;
+}
+
+std::string MaterialRef(const SceneReader& r, const std::string& key, const Scene& s)
+{
+    const std::string name = r.String(key);
+    if (!KnownMaterial(s, name)) r.Error(key, "the name of a material under 'materials'");
+    return name;
+}
+
+void ReadPairs(const SceneReader& root, Scene& s)
+{
+    for (const SceneReader& r : root.MapList("pairs"))
+    {
+        const SceneNode* names = r.Node().Find("materials");
+        PairSpec p;
+        if (names == nullptr || names->kind != SceneNode::Kind::Sequence || names->seq.size() != 2 ||
+            names->seq[0].kind != SceneNode::Kind::Scalar || names->seq[1].kind != SceneNode::Kind::Scalar)
+            r.Error("materials", "a list of two material names");
+        r.Has("materials");
+        p.a = names->seq[0].scalar;
+        p.b = names->seq[1].scalar;
+        if (!KnownMaterial(s, p.a) || !KnownMaterial(s, p.b))
+            r.Error("materials", "two names of materials under 'materials'");
+        p.props.restitution = r.Number("restitution", {0, 1, true, false}, "");
+        p.props.staticFriction = r.Number("static_friction", Range::NonNegative(), "");
+        p.props.rollingFriction = r.Number("rolling_friction", Range::NonNegative(), "");
+        p.props.surfaceEnergy = r.Number("surface_energy", Range::NonNegative(), "J/m^2", 0.0);
+        r.Finish();
+        s.pairs.push_back(p);
+    }
+}
+
+void ReadTemplates(const SceneReader& root, Scene& s)
+{
+    for (const auto& [name, r] : root.NamedMaps("templates"))
+    {
+        TemplateSpec t;
+        t.name = name;
+        if (r.Has("chain"))
+        {
+            const SceneReader c = r.Map("chain");
+            const int n = int(c.Integer("count", 1, 64));
+            const Real radius = c.Number("radius", Range::Positive(), "m");
+            const Real overlap = c.Number("overlap", {0, 2, false, true}, "fraction of the radius");
+            c.Finish();
+            const ClumpTemplate chain = MakeSphereChainTemplate(name, n, radius, overlap);
+            t.spheres = chain.BodySpheres();
+        }
+        else
+        {
+            const SceneNode* list = r.Node().Find("spheres");
+            r.Has("spheres");
+            if (list == nullptr || list->kind != SceneNode::Kind::Sequence || list->seq.empty())
+                r.Error("spheres", "a list of [x, y, z, r] spheres (m), or a 'chain' map");
+            for (std::size_t k = 0; k < list->seq.size(); ++k)
+            {
+                const SceneNode& item = list->seq[k];
+                const std::string path = r.Child("spheres") + "." + std::to_string(k);
+                Require(item.kind == SceneNode::Kind::Sequence && item.seq.size() == 4,
+                        DescribeAt(item, path, "[x, y, z, r] (m)"));
+                Real v[4];
+                for (int q = 0; q < 4; ++q)
+                {
+                    std::size_t used = 0;
+                    bool ok = item.seq[q].kind == SceneNode::Kind::Scalar;
+                    try
+                    {
+                        if (ok) v[q] = std::stod(item.seq[q].scalar, &used);
+                    }
+                    catch (const std::exception&)
+                    {
+                        ok = false;
+                    }
+                    ok =
+                        ok && used == item.seq[q].scalar.size() && std::isfinite(v[q]) && (q < 3 || v[q] > 0);
+                    Require(ok, DescribeAt(item.seq[q], path + "." + std::to_string(q),
+                                           q < 3 ? "a finite coordinate (m)" : "a positive radius (m)"));
+                }
+                t.spheres.push_back({Vec3(v[0], v[1], v[2]), v[3]});
+            }
+        }
+        r.Finish();
+        s.templates.push_back(t);
+    }
+}
+
+bool KnownTemplate(const Scene& s, const std::string& name)
+{
+    for (const auto& t : s.templates)
+        if (t.name == name) return true;
+    return false;
+}
+
+void ReadDistributions(const SceneReader& root, Scene& s)
+{
+    for (const auto& [name, r] : root.NamedMaps("distributions"))
+    {
+        DistributionSpec d;
+        d.name = name;
+        const std::string type = r.Choice("type", {"fixed", "normal", "discrete"});
+        if (type == "normal")
+        {
+            d.scale.sigma = r.Number("sigma", Range::Positive(), "");
+            d.scale.minScale = r.Number("min", Range::Positive(), "");
+            d.scale.maxScale = r.Number("max", Range::Closed(d.scale.minScale, 1e6), "");
+        }
+        else if (type == "discrete")
+        {
+            d.scale.scales = r.NumberList("scales", Range::Positive(), "");
+            d.scale.weights = r.NumberList("weights", Range::Positive(), "");
+            if (d.scale.weights.size() != d.scale.scales.size())
+                r.Error("weights", "one positive weight per entry of 'scales'");
+            d.scale.minScale = d.scale.maxScale = 1;
+        }
+        r.Finish();
+        s.distributions.push_back(d);
+    }
+}
+
+Quat ReadOrientation(const SceneReader& r)
+{
+    if (!r.Has("orientation")) return Quat::Identity();
+    const std::vector<Real> q = r.Numbers("orientation", 4, "unit quaternion w, x, y, z");
+    const Quat out(q[0], q[1], q[2], q[3]);
+    if (std::abs(out.norm() - 1) > 1e-6) r.Error("orientation", "a unit quaternion [w, x, y, z]");
+    return out.normalized();
+}
+
+void ReadParticles(const SceneReader& root, Scene& s)
+{
+    for (const SceneReader& r : root.MapList("particles"))
+    {
+        ParticleSpec p;
+        p.templateName = r.String("template");
+        if (!KnownTemplate(s, p.templateName))
+            r.Error("template", "the name of a template under 'templates'");
+        p.material = MaterialRef(r, "material", s);
+        p.position = r.Vector("position", "m");
+        p.orientation = ReadOrientation(r);
+        p.velocity = r.Vector("velocity", "m/s", Vec3::Zero());
+        p.angularVelocity = r.Vector("angular_velocity", "rad/s", Vec3::Zero());
+        p.scale = r.Number("scale", Range::Positive(), "", 1.0);
+        p.externalForce = r.Vector("external_force", "N", Vec3::Zero());
+        p.record = r.Bool("record", false);
+        r.Finish();
+        s.particles.push_back(p);
+    }
+}
+
+void ReadWalls(const SceneReader& root, Scene& s)
+{
+    std::set<std::string> names;
+    for (const SceneReader& r : root.MapList("walls"))
+    {
+        WallSpec w;
+        w.name = r.String("name");
+        if (!names.insert(w.name).second) r.Error("name", "a wall name not used before");
+        w.type = r.Choice("type", {"plane", "box", "mesh"});
+        w.material = MaterialRef(r, "material", s);
+        w.record = r.Bool("record", false);
+        if (w.type == "plane")
+        {
+            w.point = r.Vector("point", "m");
+            w.normal = r.Vector("normal", "unit vector");
+            if (w.normal.norm() < 1e-12) r.Error("normal", "a non-zero normal vector");
+        }
+        else if (w.type == "box")
+        {
+            w.lo = r.Vector("lo", "m");
+            w.hi = r.Vector("hi", "m");
+            if (!(w.hi.array() > w.lo.array()).all()) r.Error("hi", "a corner above 'lo' on every axis");
+            w.openTop = r.Bool("open_top", false);
+        }
+        else
+        {
+            w.file = r.ExistingFile("file");
+            w.position = r.Vector("position", "m", Vec3::Zero());
+            w.meshScale = r.Number("scale", Range::Positive(), "m per mesh unit", 1.0);
+        }
+        r.Finish();
+        s.walls.push_back(w);
+    }
+}
+
+std::pair<Real, Real> ReadWindow(const SceneReader& r, const std::string& key, const std::string& unit)
+{
+    const std::vector<Real> w = r.Numbers(key, 2, unit);
+    if (!(w[1] > w[0])) r.Error(key, "[from, to] with to > from (" + unit + ")");
+    return {w[0], w[1]};
+}
+
+void ReadBed(const SceneReader& root, Scene& s)
+{
+    const SceneReader r = root.Map("bed");
+    BedSpec b;
+    b.file = r.Path("file");
+    const SceneReader box = r.Map("box");
+    b.lo = box.Vector("lo", "m");
+    b.hi = box.Vector("hi", "m");
+    if (!(b.hi.array() > b.lo.array()).all()) box.Error("hi", "a corner above 'lo' on every axis (m)");
+    box.Finish();
+    b.wallMaterial = MaterialRef(r, "wall_material", s);
+    b.templateName = r.String("template");
+    if (!KnownTemplate(s, b.templateName)) r.Error("template", "the name of a template under 'templates'");
+    b.material = MaterialRef(r, "material", s);
+    b.distribution = r.String("distribution", "");
+    if (!b.distribution.empty())
+    {
+        bool found = false;
+        for (const auto& d : s.distributions)
+            found |= d.name == b.distribution;
+        if (!found) r.Error("distribution", "the name of a distribution under 'distributions'");
+    }
+    b.fillHeight = r.Number("fill_height", Range::Positive(), "m");
+    b.blocks = int(r.Integer("blocks", 1, 100, 1));
+    b.blockSettleTime = r.Number("block_settle_time", Range::NonNegative(), "s", 0.0);
+    b.maxSettleTime = r.Number("max_settle_time", Range::Positive(), "s");
+    b.kineticEnergy = r.Number("kinetic_energy", Range::Positive(), "J");
+    b.timeStepFraction = r.Number("time_step_fraction", {0, 1, true, false}, "of the Rayleigh step", 0.2);
+    b.seed = std::uint64_t(r.Integer("seed", 0, 1L << 62, 1));
+    r.Finish();
+    b.sectionText = EmitScene(r.Node());
+    s.bed = b;
+}
+
+void ReadWheel(const SceneReader& root, Scene& s)
+{
+    const SceneReader r = root.Map("wheel");
+    WheelSpec w;
+    w.mesh = r.ExistingFile("mesh");
+    w.material = MaterialRef(r, "material", s);
+    w.radius = r.Number("radius", Range::Positive(), "m");
+    w.width = r.Number("width", Range::Positive(), "m");
+    w.mass = r.Number("mass", Range::Positive(), "kg");
+    w.startX = r.Number("start_x", Range::Any(), "m");
+    w.clearance = r.Number("clearance", Range::Any(), "m");
+    w.maxMotorTorque = r.Number("max_motor_torque", Range::Positive(), "N m", 1e5);
+    const SceneReader d = r.Map("driver");
+    w.driver = d.String("name");
+    w.driverWhere = d.Node().Find("name")->Where();
+    if (d.Has("settings")) w.driverSettings = d.ScalarMap("settings");
+    d.Finish();
+    r.Finish();
+    if (!s.bed) root.Error("wheel", "a 'bed' section as well (the wheel rig runs on a bed)");
+    s.wheel = w;
+}
+
+void ReadSolver(const SceneReader& root, Scene& s)
+{
+    const SceneReader r = root.Map("solver");
+    SolverSpec& v = s.solver;
+    if (r.Has("time_step") == r.Has("rayleigh_fraction"))
+        root.Error("solver", "exactly one of 'time_step' (s) and 'rayleigh_fraction'");
+    v.timeStep = r.Number("time_step", Range::Positive(), "s", 0.0);
+    v.rayleighFraction = r.Number("rayleigh_fraction", {0, 1, true, false}, "", 0.0);
+    if (r.Has("end_time") == r.Has("end_wheel_x"))
+        root.Error("solver", "exactly one of 'end_time' (s) and 'end_wheel_x' (m)");
+    v.endTime = r.Number("end_time", Range::Positive(), "s", 0.0);
+    if (r.Has("end_wheel_x"))
+    {
+        if (!s.wheel) r.Error("end_wheel_x", "a scene with a 'wheel' section");
+        v.endWheelX = r.Number("end_wheel_x", Range::Any(), "m");
+        // A travel end still needs a time limit, so a stuck wheel cannot run forever.
+        v.endTime = r.Number("max_time", Range::Positive(), "s");
+    }
+    v.threads = int(r.Integer("threads", 0, 1024, 0));
+    v.skin = r.Number("skin", Range::NonNegative(), "m", 0.0);
+    r.Finish();
+}
+
+void ReadOutput(const SceneReader& root, Scene& s)
+{
+    OutputSpec& o = s.output;
+    if (!root.Has("output")) return;
+    const SceneReader r = root.Map("output");
+    o.timeseriesEvery = r.Integer("timeseries_every", 1, 1L << 40, 100);
+    o.flushEvery = r.Integer("flush_every", 1, 1L << 40, 10);
+    o.snapshotEvery = r.Integer("snapshot_every", 0, 1L << 40, 0);
+    o.checkpointEvery = r.Integer("checkpoint_every", 0, 1L << 40, 0);
+    if (r.Has("summary"))
+    {
+        const SceneReader w = r.Map("summary");
+        if (w.Has("wheel_x") == w.Has("time"))
+            r.Error("summary", "exactly one of 'time' or 'wheel_x' windows");
+        o.windowBy = w.Has("wheel_x") ? "wheel_x" : "time";
+        if (o.windowBy == "wheel_x" && !s.wheel) w.Error("wheel_x", "a scene with a 'wheel' section");
+        std::tie(o.windowLo, o.windowHi) = ReadWindow(w, o.windowBy, o.windowBy == "time" ? "s" : "m");
+        w.Finish();
+    }
+    r.Finish();
+}
+
+void ReadExpects(const SceneReader& root, Scene& s)
+{
+    for (const SceneReader& r : root.MapList("expect"))
+    {
+        ExpectSpec e;
+        e.where = r.Node().Where();
+        e.name = r.String("name");
+        e.quantity = r.String("quantity");
+        e.stat = r.Choice("stat", {"mean", "max", "min", "final", "initial", "std", "duration"});
+        if (r.Has("time") && r.Has("wheel_x"))
+            r.Error("wheel_x", "at most one of 'time' and 'wheel_x' windows");
+        if (r.Has("time") || r.Has("wheel_x"))
+        {
+            e.windowBy = r.Has("time") ? "time" : "wheel_x";
+            std::tie(e.windowLo, e.windowHi) = ReadWindow(r, e.windowBy, e.windowBy == "time" ? "s" : "m");
+        }
+        e.value = r.Number("value", Range::Any(), "");
+        if (!r.Has("tolerance") && !r.Has("absolute_tolerance"))
+            r.Error("tolerance", "'tolerance' (relative) and/or 'absolute_tolerance'");
+        e.tolerance = r.Number("tolerance", Range::NonNegative(), "relative", 0.0);
+        e.absoluteTolerance = r.Number("absolute_tolerance", Range::NonNegative(), "", 0.0);
+        r.Finish();
+        s.expects.push_back(e);
+    }
+}
+} // namespace
+
+Scene ReadScene(const SceneNode& tree, const std::string& file)
+{
+    Scene s;
+    s.file = file;
+    const SceneReader root(tree, "");
+    const long version = root.Integer("grit", 1, 1000);
+    if (version != kSceneFormatVersion)
+        root.Error("grit",
+                   "format version " + std::to_string(kSceneFormatVersion) + " (this grit reads no other)");
+    root.Has("variables");
+    s.gravity = root.Vector("gravity", "m/s^2", Vec3(0, 0, -9.81));
+    if (root.Has("periodic"))
+    {
+        const SceneReader p = root.Map("periodic");
+        const SceneNode* axes = p.Node().Find("axes");
+        p.Has("axes");
+        if (axes == nullptr || axes->kind != SceneNode::Kind::Sequence || axes->seq.empty())
+            p.Error("axes", "a list of axes among x, y");
+        for (const auto& a : axes->seq)
+        {
+            const int k = a.scalar == "x" ? 0 : a.scalar == "y" ? 1 : -1;
+            Require(k >= 0, DescribeAt(a, p.Child("axes"), "x or y"));
+            s.periodic[k] = true;
+        }
+        s.periodicLo = p.Vector("lo", "m");
+        s.periodicHi = p.Vector("hi", "m");
+        p.Finish();
+    }
+    ReadMaterials(root, s);
+    if (root.Has("pairs")) ReadPairs(root, s);
+    if (root.Has("templates")) ReadTemplates(root, s);
+    if (root.Has("distributions")) ReadDistributions(root, s);
+    {
+        const SceneReader m = root.Map("contact_model");
+        s.contactModel = m.String("name");
+        s.contactModelWhere = m.Node().Find("name")->Where();
+        if (m.Has("settings")) s.contactSettings = m.ScalarMap("settings");
+        if (m.Has("library")) s.pluginLibrary = m.ExistingFile("library");
+        m.Finish();
+    }
+    if (root.Has("particles")) ReadParticles(root, s);
+    if (root.Has("walls")) ReadWalls(root, s);
+    if (root.Has("bed")) ReadBed(root, s);
+    if (root.Has("wheel")) ReadWheel(root, s);
+    ReadSolver(root, s);
+    ReadOutput(root, s);
+    if (root.Has("expect")) ReadExpects(root, s);
+    root.Finish();
+    if (s.particles.empty() && !s.bed)
+        root.Error("particles", "'particles' or a 'bed' (a scene needs particles)");
+    s.resolvedText = EmitScene(tree);
+    return s;
+}
+
+Scene LoadScene(const std::string& path, const std::vector<std::string>& overrides)
+{
+    SceneNode tree = LoadSceneFile(path);
+    for (const auto& o : overrides)
+        ApplyOverride(tree, o);
+    SubstituteVariables(tree);
+    Scene s = ReadScene(tree, path);
+    ValidatePlugins(s);
+    return s;
+}
+
+} // namespace grit

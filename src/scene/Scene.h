@@ -1,0 +1,145 @@
+// A checked scene: everything a run needs, read from a resolved SceneNode tree. SI units throughout;
+// docs/scenes.md lists every key, its unit and the few documented defaults.
+#pragma once
+
+#include "core/Types.h"
+#include "granular/BedFill.h"
+#include "granular/ClumpTemplate.h"
+#include "granular/Material.h"
+#include "scene/SceneTree.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grit
+{
+
+constexpr int kSceneFormatVersion = 1;
+
+struct TemplateSpec
+{
+    std::string name;
+    std::vector<TemplateSphere> spheres; ///< m
+};
+
+struct DistributionSpec
+{
+    std::string name;
+    ScaleDistribution scale; ///< normal (or fixed: sigma 0) or discrete mix
+};
+
+struct PairSpec
+{
+    std::string a, b;
+    PairProps props;
+};
+
+struct ParticleSpec
+{
+    std::string templateName, material;
+    Vec3 position = Vec3::Zero(), velocity = Vec3::Zero(), angularVelocity = Vec3::Zero(); ///< m, m/s, rad/s
+    Quat orientation = Quat::Identity();
+    Real scale = 1;
+    Vec3 externalForce = Vec3::Zero(); ///< N, constant
+    bool record = false;               ///< its state and contact force go to the timeseries
+};
+
+struct WallSpec
+{
+    std::string name, type; ///< type: plane, box, mesh
+    std::string material;
+    Vec3 point = Vec3::Zero(), normal = Vec3::UnitZ(); ///< plane, m
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();         ///< box, m
+    bool openTop = false;                              ///< box without its top
+    std::string file;                                  ///< mesh file
+    Vec3 position = Vec3::Zero();                      ///< mesh placement, m
+    Real meshScale = 1;                                ///< mesh units to m
+    bool record = false;                               ///< its force goes to the timeseries
+};
+
+struct BedSpec
+{
+    std::string file; ///< saved bed (HDF5): loaded if present, built and saved if not
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero(); ///< the bin, m (floor at lo.z, sides, open top)
+    std::string wallMaterial, templateName, material, distribution;
+    Real fillHeight = 0;         ///< lattice fill height above the floor, m
+    int blocks = 1;              ///< blocks tiled along x (the paper: 5)
+    Real blockSettleTime = 0;    ///< s of settling of one periodic block
+    Real maxSettleTime = 0;      ///< s: limit on the settling of the tiled bed
+    Real kineticEnergy = 0;      ///< J: the tiled bed is settled when its kinetic energy is below this
+    Real timeStepFraction = 0.2; ///< of the Rayleigh step, while building
+    std::uint64_t seed = 1;
+    std::string sectionText; ///< the bed section as YAML (a saved bed must match it)
+};
+
+struct WheelSpec
+{
+    std::string mesh, material;
+    Real radius = 0, width = 0, mass = 0; ///< m, m, kg
+    Real startX = 0;                      ///< wheel centre x at t = 0, m
+    Real clearance = 0;                   ///< lowest point above the bed surface at t = 0, m
+    Real maxMotorTorque = 1e5;            ///< N m
+    std::string driver, driverWhere;
+    std::vector<std::pair<std::string, std::string>> driverSettings;
+};
+
+struct SolverSpec
+{
+    Real timeStep = 0;             ///< s (0: use rayleighFraction)
+    Real rayleighFraction = 0;     ///< of the Rayleigh time step
+    Real endTime = 0;              ///< s (0: not by time)
+    std::optional<Real> endWheelX; ///< stop when the wheel centre passes this x, m
+    int threads = 0;               ///< 0: all available
+    Real skin = 0;                 ///< m, 0: the engine's default
+};
+
+struct OutputSpec
+{
+    long timeseriesEvery = 100;    ///< steps between timeseries records
+    long flushEvery = 10;          ///< records between flushes to disk
+    long snapshotEvery = 0;        ///< steps between particle snapshots (0: first and last only)
+    long checkpointEvery = 0;      ///< steps between checkpoints (0: only on SIGINT/SIGTERM)
+    std::string windowBy = "time"; ///< summary window over "time" (s) or "wheel_x" (m)
+    Real windowLo = -1e300, windowHi = 1e300;
+};
+
+struct ExpectSpec
+{
+    std::string name, quantity, stat; ///< stat: mean, max, min, final, initial, std, duration
+    std::string windowBy = "time";
+    Real windowLo = -1e300, windowHi = 1e300;
+    Real value = 0, tolerance = 0, absoluteTolerance = 0; ///< relative and absolute
+    std::string where;                                    ///< file:line of the expectation
+};
+
+struct Scene
+{
+    std::string file;         ///< the scene file as given
+    std::string resolvedText; ///< the resolved tree as YAML (includes, overrides, variables applied)
+    Vec3 gravity = Vec3(0, 0, -9.81);
+    std::vector<bool> periodic = {false, false, false};
+    Vec3 periodicLo = Vec3::Zero(), periodicHi = Vec3::Zero();
+    std::vector<MaterialProps> materials;
+    std::vector<PairSpec> pairs;
+    std::vector<TemplateSpec> templates;
+    std::vector<DistributionSpec> distributions;
+    std::string contactModel, contactModelWhere; ///< name, and file:line:col of the name
+    std::vector<std::pair<std::string, std::string>> contactSettings;
+    std::string pluginLibrary;
+    std::vector<ParticleSpec> particles;
+    std::vector<WallSpec> walls;
+    std::optional<BedSpec> bed;
+    std::optional<WheelSpec> wheel;
+    SolverSpec solver;
+    OutputSpec output;
+    std::vector<ExpectSpec> expects;
+};
+
+/// Loads, resolves (includes, `overrides` as path=value, variables) and checks a scene file. Every
+/// problem throws a GritError naming the file, line, column and key path.
+Scene LoadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+/// Checks an already resolved tree (`file` names it in messages).
+Scene ReadScene(const SceneNode& root, const std::string& file);
+
+} // namespace grit

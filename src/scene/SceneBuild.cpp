@@ -1,0 +1,142 @@
+#include "scene/SceneBuild.h"
+
+#include "BuiltinDrivers.h"
+#include "BuiltinPlugins.h"
+#include "core/Error.h"
+#include "coupling/MeshWall.h"
+#include "rigid/MeshImport.h"
+
+#include <set>
+
+namespace grit
+{
+
+WorldSettings MakeWorldSettings(const Scene& s)
+{
+    WorldSettings w;
+    w.gravity = s.gravity;
+    for (int k = 0; k < 3; ++k)
+    {
+        w.domain.periodic[k] = s.periodic[k];
+        w.domain.lo[k] = s.periodicLo[k];
+        w.domain.hi[k] = s.periodicHi[k];
+    }
+    w.skin = s.solver.skin;
+    return w;
+}
+
+std::unique_ptr<ContactModel> MakeContactModel(const Scene& s)
+{
+    ContactModelRegistry registry = MakeBuiltinRegistry();
+    if (!s.pluginLibrary.empty()) registry.LoadLibrary(s.pluginLibrary);
+    std::string name = s.contactModel;
+    if (name == "auto")
+    {
+        // Only pairs that can meet count: a material library may hold cohesive materials unused here.
+        std::set<std::string> used;
+        for (const auto& p : s.particles)
+            used.insert(p.material);
+        for (const auto& w : s.walls)
+            used.insert(w.material);
+        if (s.bed) used.insert({s.bed->material, s.bed->wallMaterial});
+        if (s.wheel) used.insert(s.wheel->material);
+        name = "hertz_mindlin";
+        for (const auto& p : s.pairs)
+            if (p.props.surfaceEnergy > 0 && used.count(p.a) && used.count(p.b)) name = "hertz_mindlin_jkr";
+    }
+    std::map<std::string, std::string> values(s.contactSettings.begin(), s.contactSettings.end());
+    if (!registry.Has(name))
+    {
+        std::string known = "auto";
+        for (const auto& n : registry.Names())
+            known += ", " + n;
+        Fail(s.contactModelWhere, ": contact_model.name: unknown contact model '", name,
+             "'; expected one of ", known);
+    }
+    return registry.Create(name, PluginSettings(s.contactModelWhere + ": contact_model.settings", values));
+}
+
+TemplateId TemplateIndex(const Scene& s, const std::string& name)
+{
+    for (std::size_t k = 0; k < s.templates.size(); ++k)
+        if (s.templates[k].name == name) return TemplateId(k);
+    Fail(s.file, ": no template '", name, "'");
+}
+
+const ScaleDistribution* FindDistribution(const Scene& s, const std::string& name)
+{
+    for (const auto& d : s.distributions)
+        if (d.name == name) return &d.scale;
+    return nullptr;
+}
+
+void ConfigureSoil(const Scene& s, GranularWorld& w)
+{
+    for (const auto& m : s.materials)
+        w.Materials().Add(m);
+    for (const auto& p : s.pairs)
+        w.Materials().SetPair(w.Materials().Find(p.a), w.Materials().Find(p.b), p.props);
+    for (const auto& t : s.templates)
+        w.AddTemplate(ClumpTemplate(t.name, t.spheres));
+    w.SetContactModel(MakeContactModel(s));
+}
+
+std::vector<std::vector<std::size_t>> AddSceneWalls(const Scene& s, GranularWorld& w)
+{
+    std::vector<std::vector<std::size_t>> out;
+    for (const auto& spec : s.walls)
+    {
+        const MaterialId mat = w.Materials().Find(spec.material);
+        std::vector<std::size_t> ids;
+        if (spec.type == "plane")
+            ids.push_back(w.AddWall(std::make_unique<PlaneWall>(spec.point, spec.normal.normalized(), mat)));
+        else if (spec.type == "box")
+            for (auto& wall : MakeBoxWalls(spec.lo, spec.hi, mat, !spec.openTop))
+                ids.push_back(w.AddWall(std::move(wall)));
+        else
+        {
+            MeshTransform t;
+            t.scale = Vec3::Constant(spec.meshScale);
+            auto mesh = std::make_unique<MeshWall>(LoadMesh(spec.file, t), mat);
+            mesh->SetPose(spec.position, Quat::Identity());
+            mesh->ResetMotion();
+            ids.push_back(w.AddWall(std::move(mesh)));
+        }
+        out.push_back(ids);
+    }
+    return out;
+}
+
+void AddSceneParticles(const Scene& s, GranularWorld& w)
+{
+    for (const auto& p : s.particles)
+    {
+        const std::uint32_t c =
+            w.AddClump(TemplateIndex(s, p.templateName), p.position, p.orientation, p.scale,
+                       w.Materials().Find(p.material), p.velocity, p.angularVelocity);
+        w.Particles().externalForce[c] = p.externalForce;
+    }
+}
+
+void ValidatePlugins(const Scene& s)
+{
+    MakeContactModel(s);
+    if (s.wheel)
+    {
+        std::map<std::string, std::string> values(s.wheel->driverSettings.begin(),
+                                                  s.wheel->driverSettings.end());
+        const DriverRegistry registry = MakeBuiltinDriverRegistry();
+        if (!registry.Has(s.wheel->driver))
+        {
+            std::string known;
+            for (const auto& n : registry.Names())
+                known += (known.empty() ? "" : ", ") + n;
+            Fail(s.wheel->driverWhere, ": wheel.driver.name: unknown driver '", s.wheel->driver,
+                 "'; expected one of ", known);
+        }
+        registry.Create(s.wheel->driver,
+                        PluginSettings(s.wheel->driverWhere + ": wheel.driver.settings", values));
+    }
+}
+
+} // namespace grit

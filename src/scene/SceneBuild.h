@@ -1,0 +1,30 @@
+// Builds the granular side of a checked scene: world settings, materials, pairs, templates, the
+// contact model, walls and listed particles. Template and material ids follow the scene's order.
+#pragma once
+
+#include "granular/World.h"
+#include "scene/Scene.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace grit
+{
+
+WorldSettings MakeWorldSettings(const Scene& s);
+/// The contact model the scene names ("auto": Hertz-Mindlin+JKR when a pair has gamma > 0, else
+/// Hertz-Mindlin), built from its settings; a plugin library is loaded first when named.
+std::unique_ptr<ContactModel> MakeContactModel(const Scene& s);
+/// Materials, pairs, templates and the contact model.
+void ConfigureSoil(const Scene& s, GranularWorld& w);
+/// The scene's walls; returns, per scene wall, the world wall indices it became (a box is five or six).
+std::vector<std::vector<std::size_t>> AddSceneWalls(const Scene& s, GranularWorld& w);
+/// The listed particles, in order (clump index = list index when added first).
+void AddSceneParticles(const Scene& s, GranularWorld& w);
+/// Builds every plugin the scene names once, so bad plugin settings fail before a run starts.
+void ValidatePlugins(const Scene& s);
+TemplateId TemplateIndex(const Scene& s, const std::string& name);
+const ScaleDistribution* FindDistribution(const Scene& s, const std::string& name);
+
+} // namespace grit

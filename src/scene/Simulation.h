@@ -1,0 +1,68 @@
+// A scene made runnable: the granular world with its walls and particles (listed or from the bed),
+// and, when the scene has a wheel, the Bullet rig coupled to it. Steps and samples the timeseries.
+#pragma once
+
+#include "coupling/WheelRig.h"
+#include "granular/World.h"
+#include "io/BedFile.h"
+#include "rigid/RigidWorld.h"
+#include "scene/Scene.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace grit
+{
+
+class Simulation
+{
+public:
+    /// Builds everything; a bed is loaded or built (and saved) first. `progress` gets status lines.
+    explicit Simulation(const Scene& scene, const std::function<void(const std::string&)>& progress = {});
+    ~Simulation();
+
+    void Step();
+    /// True once the end condition (time, or wheel travel) is reached.
+    bool Finished() const;
+    std::uint64_t StepCount() const { return mSoil->StepCount(); }
+    Real Time() const { return mSoil->Time(); }
+
+    /// Names of the timeseries columns (SI units in docs/scenes.md), and one row of them now.
+    const std::vector<std::string>& Columns() const { return mColumns; }
+    void Sample(std::vector<Real>& row) const;
+
+    const Scene& GetScene() const { return mScene; }
+    GranularWorld& Soil() { return *mSoil; }
+    const GranularWorld& Soil() const { return *mSoil; }
+    RigidWorld* Rigid() { return mRigid.get(); }
+    WheelRig* Rig() { return mRig.get(); }
+    const WheelRig* Rig() const { return mRig.get(); }
+    /// Surface height of the bed (m), 0 without one.
+    Real BedSurfaceHeight() const { return mSurface; }
+    const SavedBed* Bed() const { return mBed.get(); }
+    /// Rigid meshes drawn with the particles: name, body-frame mesh, and the wall showing it.
+    struct DrawnMesh
+    {
+        std::string name;
+        const TriangleMesh* mesh;
+        std::size_t wall;
+    };
+    std::vector<DrawnMesh> Meshes() const;
+    /// Rayleigh fraction the time step amounts to.
+    Real RayleighFraction() const { return mSoil->TimeStep() / mRayleigh; }
+
+private:
+    Scene mScene;
+    std::unique_ptr<GranularWorld> mSoil;
+    std::unique_ptr<RigidWorld> mRigid;
+    std::unique_ptr<WheelRig> mRig;
+    std::unique_ptr<SavedBed> mBed;
+    TriangleMesh mWheelMesh;
+    std::vector<std::vector<std::size_t>> mWallIds;
+    std::vector<std::string> mColumns;
+    Real mSurface = 0, mRayleigh = 0;
+};
+
+} // namespace grit

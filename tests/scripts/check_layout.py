@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""Reads a grit result with h5py and checks the documented layout (docs/scenes.md, "Results").
+
+usage: check_layout.py RESULT.h5 [--wheel]
+Exits non-zero naming the first thing that is missing or inconsistent.
+"""
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+import h5py
+
+
+def fail(msg):
+    print("layout check FAILED: " + msg)
+    sys.exit(1)
+
+
+def main():
+    path = sys.argv[1]
+    wheel = "--wheel" in sys.argv
+    with h5py.File(path, "r") as f:
+        for a in ["scene", "scene_file", "grit_version", "git_commit", "threads", "time_step_s",
+                  "rayleigh_fraction", "status"]:
+            if a not in f.attrs:
+                fail("root attribute '%s' missing" % a)
+        if f.attrs["status"].decode() != "finished":
+            fail("status is %r" % f.attrs["status"])
+        if not f.attrs["scene"].decode().startswith("grit: 1"):
+            fail("the scene attribute does not hold the resolved scene")
+        ts = f["timeseries"]
+        columns = ts.attrs["columns"].decode().split(",")
+        need = ["time", "kinetic_energy", "contacts"]
+        if wheel:
+            need += ["wheel_x", "wheel_z", "wheel_qw", "wheel_vx", "wheel_wy", "net_traction", "gross_traction",
+                     "vertical_force", "sinkage", "slip", "motor_torque"]
+        for c in need:
+            if c not in columns or c not in ts:
+                fail("timeseries column '%s' missing" % c)
+        n = len(ts["time"])
+        if n < 2:
+            fail("only %d timeseries records" % n)
+        for c in columns:
+            if len(ts[c]) != n:
+                fail("column %s has %d records, time has %d" % (c, len(ts[c]), n))
+        t = ts["time"][:]
+        if not all(t[k] < t[k + 1] for k in range(n - 1)):
+            fail("time is not increasing")
+        snaps = sorted(f["snapshots"].keys())
+        if len(snaps) < 2:
+            fail("fewer than two snapshots")
+        for s in snaps:
+            g = f["snapshots"][s]
+            nc, ns = int(g.attrs["clumps"]), int(g.attrs["spheres"])
+            shapes = {"position": (nc, 3), "orientation": (nc, 4), "velocity": (nc, 3), "angular_velocity": (nc, 3),
+                      "template": (nc,), "id": (nc,), "sphere_position": (ns, 3), "sphere_radius": (ns,),
+                      "sphere_owner": (ns,)}
+            for name, shape in shapes.items():
+                if g[name].shape != shape:
+                    fail("%s/%s has shape %s, expected %s" % (s, name, g[name].shape, shape))
+            if wheel:
+                v = g["meshes/wheel/vertices"]
+                if v.shape[1] != 3 or f["meshes/wheel/triangles"].shape[1] != 3:
+                    fail("wheel mesh datasets malformed in " + s)
+        summary = f["summary"]
+        for q in (["net_traction", "gross_traction", "sinkage", "slip"] if wheel else ["kinetic_energy"]):
+            if q not in summary or "mean" not in summary[q].attrs or "std" not in summary[q].attrs:
+                fail("summary/%s with mean and std missing" % q)
+    xmf = os.path.splitext(path)[0] + ".xmf"
+    root = ET.parse(xmf).getroot()
+    items = [d.text for d in root.iter("DataItem")]
+    if not items:
+        fail("the XDMF file references no data")
+    with h5py.File(path, "r") as f:
+        for text in items:
+            name, dset = text.split(":")
+            if name != os.path.basename(path) or dset not in f:
+                fail("XDMF references %s, which the result does not hold" % text)
+    print("layout check passed: %d records, %d snapshots, %d XDMF data items" % (n, len(snaps), len(items)))
+
+
+if __name__ == "__main__":
+    main()

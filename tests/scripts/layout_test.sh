@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Writes two small results (a drop test and a short wheel run) and reads their HDF5 layout back with
+# h5py (check_layout.py). usage: layout_test.sh GRIT SOURCE_DIR WORK_DIR
+set -euo pipefail
+grit="$1"; src="$2"; work="$3"
+rm -rf "$work/drop" "$work/wheel"; mkdir -p "$work"
+"$grit" run "$src/tests/scenes/chung_ooi_2_al_plane.yaml" -o "$work/drop" --quiet --set output.snapshot_every=100
+/usr/bin/python3 "$src/tests/scripts/check_layout.py" "$work/drop/result.h5"
+"$grit" run "$src/tests/scenes/wheel_rest.yaml" -o "$work/wheel" --quiet --set variables.bed_dir="$work/beds" \
+  --set solver.end_time=0.02 --set output.snapshot_every=300 --set 'output.summary={time: [0.01, 0.02]}' --set 'expect=[]'
+/usr/bin/python3 "$src/tests/scripts/check_layout.py" "$work/wheel/result.h5" --wheel
+"$grit" info "$work/wheel/result.h5"

@@ -1,0 +1,137 @@
+// Checkpoints: a run stopped at a checkpoint and resumed equals the run that was never stopped,
+// bitwise (particles, contact histories, the wheel and its driver).
+#include "../scene/SceneFiles.h"
+#include "app/Runner.h"
+#include "core/Parallel.h"
+#include "io/H5.h"
+
+#include <catch2/catch.hpp>
+
+using namespace grit;
+using namespace grit::test;
+
+namespace
+{
+std::string WheelScene(const std::filesystem::path& dir)
+{
+    const std::string src = GRIT_SOURCE_DIR;
+    return WriteText(dir, "wheel.yaml", R"(grit: 1
+include: )" + src + R"(/scenes/materials/gemm.yaml
+templates:
+  pair: {chain: {count: 2, radius: 0.0095, overlap: 0.3747}}
+distributions:
+  sand: {type: discrete, scales: [0.9, 1.0, 1.1], weights: [1, 2, 1]}
+contact_model: {name: hertz_mindlin}
+bed:
+  file: bed.h5
+  box: {lo: [-0.3, -0.12, 0.0], hi: [0.3, 0.12, 0.3]}
+  wall_material: gemm1311_geometry
+  template: pair
+  distribution: sand
+  material: gemm1311
+  fill_height: 0.15
+  blocks: 2
+  block_settle_time: 0.1
+  max_settle_time: 0.2
+  kinetic_energy: 0.001
+wheel:
+  mesh: )" + src + R"(/meshes/wheel_smooth.obj
+  material: gemm1311_geometry
+  radius: 0.26745
+  width: 0.1699
+  mass: 99.93
+  start_x: -0.05
+  clearance: -0.004
+  driver: {name: constant_slip, settings: {omega: 2.0, slip: 0.3, ramp_time: 0.02}}
+solver:
+  time_step: 2.07e-5
+  end_time: 0.06
+output:
+  timeseries_every: 7
+  flush_every: 3
+  snapshot_every: 1000
+)");
+}
+
+Table ReadTable(const std::string& path, const std::vector<std::string>& columns)
+{
+    h5::File f(path, h5::Mode::ReadOnly);
+    h5::Handle ts = h5::OpenGroup(f.Id(), "timeseries");
+    Table t;
+    t.columns = columns;
+    std::vector<std::vector<Real>> cols;
+    for (const auto& c : columns)
+        cols.push_back(h5::ReadReal(ts.Id(), c));
+    for (std::size_t r = 0; r < cols[0].size(); ++r)
+    {
+        std::vector<Real> row;
+        for (const auto& c : cols)
+            row.push_back(c[r]);
+        t.rows.push_back(row);
+    }
+    return t;
+}
+} // namespace
+
+TEST_CASE("A wheel run stopped at a checkpoint and resumed equals the uninterrupted run bitwise",
+          "[app][checkpoint]")
+{
+    const auto dir = ScratchDir("resume");
+    const std::string scene = WheelScene(dir);
+    const int threads = GetThreadCount();
+
+    RunOptions whole;
+    whole.scene = scene;
+    whole.outDir = (dir / "whole").string();
+    whole.progress = false;
+    const RunOutcome a = RunScene(whole);
+    REQUIRE(a.exitCode == 0);
+    REQUIRE(a.steps > 2000);
+
+    RunOptions first = whole;
+    first.outDir = (dir / "split").string();
+    first.interruptAfter = 1234; // not a multiple of the record or snapshot interval
+    const RunOutcome b1 = RunScene(first);
+    REQUIRE(b1.interrupted);
+    CHECK(b1.exitCode == 130);
+    CHECK(b1.steps == 1234);
+
+    RunOptions second = whole;
+    second.outDir = (dir / "elsewhere").string(); // ignored: the checkpoint names its result file
+    second.resume = b1.checkpointPath;
+    const RunOutcome b2 = RunScene(second);
+    REQUIRE(b2.exitCode == 0);
+    CHECK(b2.resultPath == b1.resultPath);
+    CHECK(b2.steps == a.steps);
+    CHECK(b2.stateHash == a.stateHash);
+
+    // The timeseries on disk, wheel columns included, is the same to the last bit.
+    const Table ta = ReadTable(a.resultPath, a.table.columns), tb = ReadTable(b2.resultPath, a.table.columns);
+    REQUIRE(ta.rows.size() == tb.rows.size());
+    std::size_t differing = 0;
+    for (std::size_t r = 0; r < ta.rows.size(); ++r)
+        differing += ta.rows[r] == tb.rows[r] ? 0 : 1;
+    CHECK(differing == 0);
+    CHECK(b2.table.rows == a.table.rows);
+    SetThreadCount(threads);
+}
+
+TEST_CASE("A resume with a different scene is refused", "[app][checkpoint]")
+{
+    const auto dir = ScratchDir("resume-refused");
+    const std::string scene = WriteText(dir, "s.yaml", kMinimalScene);
+    RunOptions o;
+    o.scene = scene;
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    o.interruptAfter = 10;
+    const RunOutcome r = RunScene(o);
+    REQUIRE(r.interrupted);
+    RunOptions again = o;
+    again.interruptAfter = 0;
+    again.resume = r.checkpointPath;
+    again.overrides = {"solver.end_time=0.03"};
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("different scene"));
+    again.overrides.clear();
+    CHECK(RunScene(again).exitCode == 0);
+}

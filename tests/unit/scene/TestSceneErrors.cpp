@@ -1,0 +1,157 @@
+// Strict scene checking: every class of bad input gives an error naming the file, line, key path and
+// what was expected.
+#include "SceneFiles.h"
+#include "core/Error.h"
+#include "scene/Scene.h"
+
+#include <catch2/catch.hpp>
+
+using namespace grit;
+using namespace grit::test;
+
+namespace
+{
+// Replaces the first occurrence of `from` in the minimal scene by `to`.
+std::string Variant(const std::string& from, const std::string& to)
+{
+    std::string s = kMinimalScene;
+    const auto at = s.find(from);
+    REQUIRE(at != std::string::npos);
+    return s.replace(at, from.size(), to);
+}
+
+// Loads `text` as scene.yaml and returns the error message (fails if it loads).
+std::string ErrorOf(const std::string& text, const std::vector<std::string>& overrides = {})
+{
+    const auto dir = ScratchDir("errors");
+    const std::string file = WriteText(dir, "scene.yaml", text);
+    try
+    {
+        LoadScene(file, overrides);
+    }
+    catch (const GritError& e)
+    {
+        return e.what();
+    }
+    FAIL("the scene loaded without an error");
+    return "";
+}
+
+void Names(const std::string& msg, const std::string& where, const std::string& key,
+           const std::string& expected)
+{
+    INFO(msg);
+    CHECK(msg.find("scene.yaml:" + where) != std::string::npos);
+    CHECK(msg.find(key) != std::string::npos);
+    CHECK(msg.find(expected) != std::string::npos);
+}
+} // namespace
+
+TEST_CASE("The minimal test scene is valid", "[scene]")
+{
+    const auto dir = ScratchDir("valid");
+    const Scene s = LoadScene(WriteText(dir, "scene.yaml", kMinimalScene));
+    CHECK(s.materials.size() == 2);
+    CHECK(s.particles.size() == 1);
+    CHECK(s.solver.rayleighFraction == 0.1);
+}
+
+TEST_CASE("Scene errors name file, line, column, key path and the expected form", "[scene]")
+{
+    SECTION("unknown key")
+    {
+        Names(ErrorOf(Variant("  end_time: 0.02", "  end_time: 0.02\n  end_tme: 3")), "19:3",
+              "solver.end_tme", "unknown key");
+    }
+    SECTION("wrong type")
+    {
+        Names(ErrorOf(Variant("end_time: 0.02", "end_time: soon")), "18:13", "solver.end_time",
+              "expected a number > 0 (s), got 'soon'");
+    }
+    SECTION("a list where a map belongs")
+    {
+        Names(ErrorOf(Variant("solver:\n", "solver: [1, 2]\nnothing:\n")), "16:9", "solver",
+              "expected a map");
+    }
+    SECTION("missing required value")
+    {
+        Names(ErrorOf(Variant(", density: 2500}", "}")), "4:9", "materials.sand", "required key 'density'");
+    }
+    SECTION("out of range")
+    {
+        Names(ErrorOf(Variant("poisson_ratio: 0.25", "poisson_ratio: 0.7")), "4:48",
+              "materials.sand.poisson_ratio", "in [0, 0.5)");
+    }
+    SECTION("non-finite number")
+    {
+        Names(ErrorOf(Variant("density: 2500", "density: .inf")), "4:63", "materials.sand.density",
+              "number > 0");
+        Names(ErrorOf(Variant("density: 2500", "density: nan")), "4:63", "materials.sand.density",
+              "number > 0");
+    }
+    SECTION("unknown material reference")
+    {
+        Names(ErrorOf(Variant("material: steel, record", "material: stee1, record")), "15:79",
+              "walls.0.material", "the name of a material");
+    }
+    SECTION("unknown plugin name")
+    {
+        Names(ErrorOf(Variant("{name: hertz_mindlin}", "{name: hertz_mindlun}")), "11:23",
+              "contact_model.name", "unknown contact model 'hertz_mindlun'");
+    }
+    SECTION("bad plugin setting")
+    {
+        Names(ErrorOf(Variant("{name: hertz_mindlin}",
+                              "{name: hertz_mindlin, settings: {normal_tension: some}}")),
+              "11:23", "contact_model.settings", "normal_tension");
+    }
+    SECTION("missing mesh file")
+    {
+        Names(ErrorOf(Variant("walls:\n",
+                              "walls:\n  - {name: m, type: mesh, file: nothere.obj, material: steel}\n")),
+              "15:33", "walls.0.file", "an existing file");
+    }
+    SECTION("unreadable include")
+    {
+        const std::string msg = ErrorOf(Variant("grit: 1\n", "grit: 1\ninclude: [missing.yaml]\n"));
+        Names(msg, "2:11", "include", "cannot read scene file");
+        CHECK(msg.find("missing.yaml") != std::string::npos);
+    }
+    SECTION("YAML syntax")
+    {
+        Names(ErrorOf(Variant("gravity: [0, 0, -9.81]", "gravity: [0, 0, -9.81")), "3:", "",
+              "YAML syntax error");
+    }
+    SECTION("wrong format version")
+    {
+        Names(ErrorOf(Variant("grit: 1", "grit: 2")), "1:7", "grit", "format version 1");
+    }
+    SECTION("unknown variable")
+    {
+        Names(ErrorOf(Variant("material: sand, position", "material: \"${mat}\", position")), "13:32",
+              "${mat}", "variables");
+    }
+    SECTION("an override of a misspelt key is an unknown key")
+    {
+        const std::string msg = ErrorOf(kMinimalScene, {"solver.end_tim=1"});
+        INFO(msg);
+        CHECK(msg.find("--set solver.end_tim") != std::string::npos);
+        CHECK(msg.find("unknown key 'end_tim'") != std::string::npos);
+    }
+}
+
+TEST_CASE("Includes merge maps and --set overrides win", "[scene]")
+{
+    const auto dir = ScratchDir("includes");
+    WriteText(dir, "base.yaml", kMinimalScene);
+    const std::string top = WriteText(dir, "top.yaml", "include: base.yaml\nsolver: {end_time: 0.5}\n");
+    const Scene s = LoadScene(top, {"solver.rayleigh_fraction=0.05", "particles.0.scale=1.5"});
+    CHECK(s.solver.endTime == 0.5);
+    CHECK(s.solver.rayleighFraction == 0.05);
+    CHECK(s.particles[0].scale == 1.5);
+    CHECK(s.materials.size() == 2); // from the included file
+
+    WriteText(dir, "a.yaml", "include: b.yaml\n");
+    WriteText(dir, "b.yaml", "include: a.yaml\n");
+    CHECK_THROWS_WITH(LoadScene((dir / "a.yaml").string()), Catch::Contains("include cycle"));
+}

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""Plots net traction, gross traction and sinkage against slip, one line per material, like the
+paper's Figs. 6-8, from the summaries of finished runs.
+
+usage: tools/plot_traction.py RESULT.h5... [-o OUT.png] [--prescribed]
+Each result's material comes from its scene (bed.material); its slip is the measured mean slip over
+the summary window (or, with --prescribed, the driver's slip setting). SI units.
+"""
+import argparse
+import collections
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def scene_value(scene, section, key):
+    """A value from the resolved scene text (YAML written by grit: block style, two-space indents)."""
+    inside = False
+    for line in scene.splitlines():
+        if not line.startswith(" "):
+            inside = line.rstrip(":") == section
+            continue
+        if inside and line.strip().startswith(key + ":"):
+            return line.split(":", 1)[1].strip()
+    return None
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results", nargs="+")
+    ap.add_argument("-o", "--output", default="traction.png")
+    ap.add_argument("--prescribed", action="store_true", help="use the prescribed slip, not the measured one")
+    a = ap.parse_args()
+    rows = collections.defaultdict(list)
+    for path in a.results:
+        with h5py.File(path, "r") as f:
+            if "summary" not in f:
+                print("skipping %s: no summary (unfinished run)" % path)
+                continue
+            s = f["summary"]
+            scene = f.attrs["scene"].decode()
+            material = scene_value(scene, "bed", "material") or "?"
+            slip = s["slip"].attrs["mean"]
+            if a.prescribed:
+                for line in scene.splitlines():
+                    if line.strip().startswith("slip:"):
+                        slip = float(line.split(":", 1)[1])
+            rows[material].append((slip, s["net_traction"].attrs["mean"], s["gross_traction"].attrs["mean"],
+                                   s["sinkage"].attrs["mean"]))
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    labels = ["net traction (N)", "gross traction (N)", "sinkage (m)"]
+    for material, pts in sorted(rows.items()):
+        pts.sort()
+        for k, ax in enumerate(axes):
+            ax.plot([100 * p[0] for p in pts], [p[k + 1] for p in pts], "o-", label=material)
+    for ax, label in zip(axes, labels):
+        ax.set_xlabel("slip (%)")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(a.output, dpi=120)
+    print("wrote %s (%d materials, %d runs)" % (a.output, len(rows), sum(len(v) for v in rows.values())))
+
+
+if __name__ == "__main__":
+    main()
