@@ -1,7 +1,7 @@
 # grit quickstart: the paper's wheel (D = 53.49 cm, 980.33 N, omega = 0.36493 rad/s) at 20 % slip on
 # a small bin of GEMM 1311 sand made of two-sphere clumps. `tools/demo` runs it and plots it; on
 # its own: grit run scenes/quickstart.yaml -o out/quickstart
-# The bed is built once (two blocks settled periodically, tiled, settled) and saved beside this file
+# The bed is built once (a block filled in two layers with periodic x boundaries, tiled twice, settled) and saved beside this file
 # in beds/; later runs reuse it. SI units throughout (docs/scenes.md lists every key).
 grit: 1
 include: materials/gemm.yaml
@@ -15,16 +15,17 @@ distributions:
 contact_model: {name: auto}
 bed:
   file: beds/quickstart_gemm${material}.h5
-  box: {lo: [-0.5, -0.15, 0.0], hi: [0.5, 0.15, 0.3]}
+  box: {lo: [-0.5, -0.15, 0.0], hi: [0.5, 0.15, 0.4]}
   wall_material: gemm${material}_geometry
   template: gemm_pair
   distribution: sand
   material: gemm${material}
-  fill_height: 0.16         # m of loose lattice before settling
+  layers: 2                 # each layer is rained in above the settled last one
+  fill_height: 0.28         # m of loose lattice per layer (about 10 % solid: ~4.5 cm settled)
   blocks: 2                 # settled periodically, then tiled along x
-  block_settle_time: 0.3    # s
-  max_settle_time: 1.0      # s
-  kinetic_energy: 0.02      # J: settled below this
+  block_settle_time: 0.4    # s per layer
+  max_settle_time: 1.5      # s
+  kinetic_energy: 0.05      # J: settled below this
   seed: 7
 wheel:
   mesh: ../meshes/wheel_smooth.obj

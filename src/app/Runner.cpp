@@ -36,6 +36,12 @@ public:
         std::fflush(stderr);
         mDirty = true;
     }
+    /// A line worth keeping (always printed, also when not on a terminal).
+    void Milestone(const std::string& text)
+    {
+        Done();
+        std::fprintf(stderr, "grit: %s\n", text.c_str());
+    }
     void Done()
     {
         if (mOn && mDirty) std::fprintf(stderr, "\n");
@@ -84,7 +90,16 @@ RunOutcome RunScene(const RunOptions& opt)
     const int threads = opt.threads > 0 ? opt.threads : scene.solver.threads;
     if (threads > 0) SetThreadCount(threads);
     Progress progress(opt.progress);
-    Simulation sim(scene, [&](const std::string& line) { progress.Line(line); });
+    if (scene.bed && !std::filesystem::exists(scene.bed->file))
+        progress.Milestone("building the bed " + scene.bed->file + " (saved for later runs)");
+    Simulation sim(scene,
+                   [&](const std::string& line)
+                   {
+                       if (line.rfind("bed: layer", 0) == 0 || line.rfind("bed saved", 0) == 0)
+                           progress.Milestone(line);
+                       else
+                           progress.Line(line);
+                   });
     progress.Done();
 
     RunOutcome out;
@@ -141,6 +156,7 @@ RunOutcome RunScene(const RunOptions& opt)
     const std::uint64_t start = sim.StepCount();
     const Real endTime = scene.solver.endTime, dt = sim.Soil().TimeStep();
     auto lastLine = std::chrono::steady_clock::now();
+    const Real startX = sim.Rig() ? sim.Rigid()->Position(sim.Rig()->Wheel()).x() : 0.0;
     gStopSignal = 0;
     while (!sim.Finished())
     {
@@ -180,11 +196,17 @@ RunOutcome RunScene(const RunOptions& opt)
             lastLine = now;
             const double wall = std::chrono::duration<double>(now - t0).count();
             const double rate = double(step - start) / std::max(1e-9, wall);
-            const double left = (endTime - sim.Time()) / dt / std::max(1e-9, rate);
+            double left = (endTime - sim.Time()) / dt / std::max(1e-9, rate);
             char line[200];
             if (sim.Rig())
+            {
+                const Real x = sim.Rigid()->Position(sim.Rig()->Wheel()).x();
+                // A travel end: extrapolate the distance still to go at the average speed so far.
+                if (scene.solver.endWheelX && x > startX)
+                    left = std::min(left, wall * (*scene.solver.endWheelX - x) / (x - startX));
                 std::snprintf(line, sizeof line, "t = %.4f s  wheel x = %.4f m  %.0f steps/s  ETA %.0f s",
-                              sim.Time(), sim.Rigid()->Position(sim.Rig()->Wheel()).x(), rate, left);
+                              sim.Time(), x, rate, left);
+            }
             else
                 std::snprintf(line, sizeof line, "t = %.6g s  %.0f steps/s  ETA %.0f s", sim.Time(), rate,
                               left);

@@ -104,22 +104,32 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
         block.AddWall(std::make_unique<PlaneWall>(b.lo, Vec3::UnitX(), wallMat));
         block.AddWall(std::make_unique<PlaneWall>(b.hi, -Vec3::UnitX(), wallMat));
     }
+    // A loose lattice is about a tenth solid, so deep beds are filled in layers: each one rained in
+    // above the settled top of the last, which also keeps impact speeds low.
     LatticeFill fill;
-    fill.lo = b.lo;
-    fill.hi = Vec3(b.lo.x() + blockLength, b.hi.y(), b.lo.z() + b.fillHeight);
     fill.count = std::size_t(1) << 40;
     fill.templateId = TemplateIndex(s, b.templateName);
     fill.material = block.Materials().Find(b.material);
     if (const ScaleDistribution* d = FindDistribution(s, b.distribution)) fill.scale = *d;
-    fill.seed = b.seed;
-    const std::size_t placed = FillLattice(block, fill);
-    block.SetTimeStepFraction(b.timeStepFraction);
-    if (progress)
-        progress("bed: " + std::to_string(placed) + " clumps in one block of " + std::to_string(blockLength) +
-                 " m, dt = " + std::to_string(block.TimeStep()) + " s");
+    Real floor = b.lo.z();
+    for (int layer = 0; layer < b.layers; ++layer)
+    {
+        fill.lo = Vec3(b.lo.x(), b.lo.y(), floor);
+        fill.hi = Vec3(b.lo.x() + blockLength, b.hi.y(), floor + b.fillHeight);
+        fill.seed = b.seed + std::uint64_t(layer);
+        const std::size_t placed = FillLattice(block, fill);
+        if (layer == 0) block.SetTimeStepFraction(b.timeStepFraction);
+        if (progress)
+            progress("bed: layer " + std::to_string(layer + 1) + " of " + std::to_string(b.layers) + ": " +
+                     std::to_string(placed) + " clumps in a block " + std::to_string(blockLength) +
+                     " m long");
+        if (layer + 1 < b.layers || b.blocks > 1) Settle(block, b.blockSettleTime, 0, "bed block", progress);
+        const ParticleStore& p = block.Particles();
+        for (std::size_t k = 0; k < p.SphereCount(); ++k)
+            floor = std::max(floor, p.spherePosition[k].z() + p.sphereRadius[k]);
+    }
     if (b.blocks == 1) // no tiling: the block is the bed, settled in its closed bin
         return Collect(block, b, Settle(block, b.maxSettleTime, b.kineticEnergy, "bed", progress));
-    Settle(block, b.blockSettleTime, 0, "bed block", progress);
 
     // 2. Tile it. Positions are wrapped into the block; clumps that would cut the bin's end walls are
     // left out (a thin layer at the two ends), so the tiled bed starts without wall overlaps.

@@ -257,7 +257,11 @@ void ReadBed(const SceneReader& root, Scene& s)
     }
     b.fillHeight = r.Number("fill_height", Range::Positive(), "m");
     b.blocks = int(r.Integer("blocks", 1, 100, 1));
+    b.layers = int(r.Integer("layers", 1, 1000, 1));
     b.blockSettleTime = r.Number("block_settle_time", Range::NonNegative(), "s", 0.0);
+    if ((b.blocks > 1 || b.layers > 1) && b.blockSettleTime <= 0)
+        r.Error("block_settle_time",
+                "a settling time > 0 (s) for each layer of the block when blocks or layers > 1");
     b.maxSettleTime = r.Number("max_settle_time", Range::Positive(), "s");
     b.kineticEnergy = r.Number("kinetic_energy", Range::Positive(), "J");
     b.timeStepFraction = r.Number("time_step_fraction", {0, 1, true, false}, "of the Rayleigh step", 0.2);

@@ -65,6 +65,7 @@ struct BedSpec
     std::string wallMaterial, templateName, material, distribution;
     Real fillHeight = 0;         ///< lattice fill height above the floor, m
     int blocks = 1;              ///< blocks tiled along x (the paper: 5)
+    int layers = 1;              ///< the block is filled and settled this many times, each layer on the last
     Real blockSettleTime = 0;    ///< s of settling of one periodic block
     Real maxSettleTime = 0;      ///< s: limit on the settling of the tiled bed
     Real kineticEnergy = 0;      ///< J: the tiled bed is settled when its kinetic energy is below this
