@@ -20,6 +20,7 @@ add_executable(grit_tests
   unit/coupling/TestWheelRig.cpp
   unit/scene/TestSceneErrors.cpp
   unit/scene/TestSceneRoundTrip.cpp
+  unit/scene/TestBedFactory.cpp
   unit/app/TestResume.cpp
 )
 target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -50,3 +51,6 @@ add_test(NAME io.hdf5_layout_h5py
 add_test(NAME io.sigkill_leaves_readable_result
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_run.sh $<TARGET_FILE:grit> ${CMAKE_CURRENT_SOURCE_DIR}/scenes
           ${CMAKE_CURRENT_BINARY_DIR}/kill-test)
+add_test(NAME io.sigterm_checkpoint_resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/signal_resume.sh $<TARGET_FILE:grit> ${CMAKE_CURRENT_SOURCE_DIR}/scenes
+          ${CMAKE_CURRENT_BINARY_DIR}/signal-test)

@@ -267,7 +267,10 @@ void ReadBed(const SceneReader& root, Scene& s)
     b.timeStepFraction = r.Number("time_step_fraction", {0, 1, true, false}, "of the Rayleigh step", 0.2);
     b.seed = std::uint64_t(r.Integer("seed", 0, 1L << 62, 1));
     r.Finish();
-    b.sectionText = EmitScene(r.Node());
+    // What the bed is, not where it is stored: a saved bed moved or shared keeps matching.
+    SceneNode section = r.Node();
+    std::erase_if(section.map, [](const auto& kv) { return kv.first == "file"; });
+    b.sectionText = EmitScene(section);
     s.bed = b;
 }
 

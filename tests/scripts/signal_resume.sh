@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# SIGTERM makes a run write a checkpoint and exit 143; `grit run --resume` then finishes it, and the
+# result equals an uninterrupted run's to the last bit. usage: signal_resume.sh GRIT SCENE_DIR WORK_DIR
+set -euo pipefail
+grit="$1"; scenes="$2"; work="$3"
+rm -rf "$work"; mkdir -p "$work"
+args=("$scenes/chung_ooi_2_al_plane.yaml" --quiet --set solver.end_time=0.4 --set solver.time_step=1e-6
+      --set output.timeseries_every=100 --set 'expect=[]')
+"$grit" run "${args[@]}" -o "$work/whole" > /dev/null
+"$grit" run "${args[@]}" -o "$work/split" > /dev/null &
+pid=$!
+sleep 1
+kill -TERM "$pid"
+set +e
+wait "$pid"
+rc=$?
+set -e
+[ "$rc" -eq 143 ] || { echo "expected exit code 143 after SIGTERM, got $rc"; exit 1; }
+[ -f "$work/split/checkpoint.h5" ] || { echo "no checkpoint after SIGTERM"; exit 1; }
+"$grit" run "${args[@]}" --resume "$work/split/checkpoint.h5" > /dev/null
+/usr/bin/python3 - "$work/whole/result.h5" "$work/split/result.h5" <<'PY'
+import sys, h5py
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+assert b.attrs["status"].decode() == "finished", b.attrs["status"]
+for c in a["timeseries"]:
+    x, y = a["timeseries"][c][:], b["timeseries"][c][:]
+    assert len(x) == len(y) and (x == y).all(), "column %s differs after SIGTERM and resume" % c
+print("SIGTERM, checkpoint and resume: %d records equal bitwise" % len(a["timeseries"]["time"]))
+PY

@@ -1,0 +1,96 @@
+// The bed factory: layered block fill, periodic settling, tiling, the saved bed and its reuse.
+#include "SceneFiles.h"
+#include "core/Error.h"
+#include "scene/BedFactory.h"
+#include "scene/SceneBuild.h"
+
+#include <catch2/catch.hpp>
+
+using namespace grit;
+using namespace grit::test;
+
+namespace
+{
+std::string BedScene(const std::filesystem::path& dir, int blocks, int layers)
+{
+    return WriteText(dir, "bed.yaml",
+                     std::string(R"(grit: 1
+materials:
+  sand: {youngs_modulus: 2.5e7, poisson_ratio: 0.25, density: 2600}
+  wall: {youngs_modulus: 2.5e7, poisson_ratio: 0.25, density: 2600}
+pairs:
+  - {materials: [sand, sand], restitution: 0.3, static_friction: 0.5, rolling_friction: 0.1}
+  - {materials: [sand, wall], restitution: 0.3, static_friction: 0.5, rolling_friction: 0.1}
+templates:
+  grain: {spheres: [[0, 0, 0, 0.008]]}
+distributions:
+  sizes: {type: normal, sigma: 0.05, min: 0.9, max: 1.1}
+contact_model: {name: hertz_mindlin}
+bed:
+  file: bed.h5
+  box: {lo: [0, 0, 0], hi: [0.24, 0.1, 0.3]}
+  wall_material: wall
+  template: grain
+  distribution: sizes
+  material: sand
+  fill_height: 0.1
+  blocks: )") + std::to_string(blocks) +
+                         "\n  layers: " + std::to_string(layers) + R"(
+  block_settle_time: 0.25
+  max_settle_time: 1.2
+  kinetic_energy: 1.0e-3
+solver: {rayleigh_fraction: 0.2, end_time: 0.01}
+)");
+}
+} // namespace
+
+TEST_CASE("A tiled bed repeats its block, settles, and reports its density and surface", "[scene][bed]")
+{
+    const auto dir = ScratchDir("bed");
+    const Scene one = LoadScene(BedScene(dir, 1, 1));
+    const Scene tiled = LoadScene(BedScene(dir, 3, 2));
+    const SavedBed b = BuildBed(tiled);
+    // Three blocks of two layers each: about six times a one-block, one-layer fill of a third of the
+    // length, less the clumps trimmed at the two ends.
+    GranularWorld probe(MakeWorldSettings(one));
+    ConfigureSoil(one, probe);
+    REQUIRE(b.position.size() > 100);
+    for (const Vec3& x : b.position)
+    {
+        CHECK(x.x() > 0.0);
+        CHECK(x.x() < 0.24);
+        CHECK(x.z() > 0.0);
+    }
+    // A settled bed of spheres: random packing is 0.55 ... 0.64 solid; measured to the mean column top
+    // of a bed only a few spheres deep it reads a little lower.
+    const Real solid = b.bulkDensity / 2600;
+    CHECK(solid > 0.45);
+    CHECK(solid < 0.66);
+    CHECK(b.surface > 0.02);
+    CHECK(b.flatness < 0.5 * b.surface);
+    INFO("kinetic energy " << b.kineticEnergy << " J");
+    CHECK(b.settled);
+    // The report agrees with the particles: mass over the bin area up to the surface.
+    Real mass = 0;
+    for (std::size_t c = 0; c < b.position.size(); ++c)
+        mass += 2600 * 4.0 / 3.0 * kPi * std::pow(0.008 * b.scale[c], 3);
+    CHECK(b.bulkDensity == Approx(mass / (0.24 * 0.1 * b.surface)).epsilon(1e-9));
+}
+
+TEST_CASE("A saved bed is reused, and one built from another bed section is refused", "[scene][bed]")
+{
+    const auto dir = ScratchDir("bed-reuse");
+    const Scene s = LoadScene(BedScene(dir, 1, 1));
+    const SavedBed built = ObtainBed(s);
+    REQUIRE(std::filesystem::exists(dir / "bed.h5"));
+    const SavedBed loaded = ObtainBed(s);
+    CHECK(loaded.position == built.position);
+    CHECK(loaded.orientation.size() == built.orientation.size());
+    CHECK(loaded.surface == built.surface);
+    const Scene other = LoadScene(BedScene(dir, 1, 1), {"bed.seed=5"});
+    CHECK_THROWS_WITH(ObtainBed(other), Catch::Contains("different 'bed' section"));
+    // Where the bed file lives is not part of what the bed is.
+    std::filesystem::copy_file(dir / "bed.h5", dir / "moved.h5");
+    const Scene moved = LoadScene(BedScene(dir, 1, 1), {"bed.file=" + (dir / "moved.h5").string()});
+    CHECK(ObtainBed(moved).position == built.position);
+}
