@@ -135,3 +135,22 @@ TEST_CASE("A resume with a different scene is refused", "[app][checkpoint]")
     again.overrides.clear();
     CHECK(RunScene(again).exitCode == 0);
 }
+
+TEST_CASE("A run can end by wheel travel instead of time", "[app]")
+{
+    const auto dir = ScratchDir("travel");
+    RunOptions o;
+    o.scene = WheelScene(dir);
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    // `~` (null) removes a key, so a travel end replaces the time end.
+    o.overrides = {"solver.end_time=~", "solver.end_wheel_x=-0.045", "solver.max_time=1.0"};
+    const RunOutcome r = RunScene(o);
+    REQUIRE(r.exitCode == 0);
+    const int x = r.table.Column("wheel_x"), t = r.table.Column("time");
+    const auto& last = r.table.rows.back();
+    CHECK(last[x] >= -0.045);
+    CHECK(last[t] < 0.5);
+    // It stopped at the first step past the target: the step before was short of it.
+    CHECK(last[x] - 2.07e-5 * 2.0 * 0.26745 * 2 < -0.045);
+}
