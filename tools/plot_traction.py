@@ -1,13 +1,18 @@
 #!/usr/bin/python3
 """Plots net traction, gross traction and sinkage against slip, one line per material, like the
-paper's Figs. 6-8, from the summaries of finished runs.
+paper's Figs. 6-8 (and, with --materials, a chosen subset like Fig. 9), from a sweep table or from
+the summaries of finished runs.
 
-usage: tools/plot_traction.py RESULT.h5... [-o OUT.png] [--prescribed]
-Each result's material comes from its scene (bed.material); its slip is the measured mean slip over
-the summary window (or, with --prescribed, the driver's slip setting). SI units.
+usage: tools/plot_traction.py SUMMARY.csv | RESULT.h5... [-o OUT.png] [--prescribed]
+                              [--materials 1301,1311] [--reference REF.csv]
+A SUMMARY.csv is what tools/sweep writes. For result files, each one's material comes from its
+scene (bed.material). Points sit at the measured mean slip over the summary window (or, with
+--prescribed, at the driver's slip). --reference adds a user-supplied curve (the CSV of tools/r2.py).
+SI units.
 """
 import argparse
 import collections
+import csv
 
 import h5py
 import matplotlib
@@ -33,9 +38,17 @@ def main():
     ap.add_argument("results", nargs="+")
     ap.add_argument("-o", "--output", default="traction.png")
     ap.add_argument("--prescribed", action="store_true", help="use the prescribed slip, not the measured one")
+    ap.add_argument("--materials", help="comma-separated subset to plot")
+    ap.add_argument("--reference", help="reference curve CSV: slip,net_traction_N,gross_traction_N,sinkage_m")
     a = ap.parse_args()
     rows = collections.defaultdict(list)
-    for path in a.results:
+    if a.results[0].endswith(".csv"):
+        with open(a.results[0]) as f:
+            for r in csv.DictReader(f):
+                slip = float(r["slip" if a.prescribed else "actual_slip"])
+                rows[r["material"]].append((slip, float(r["net_traction_N"]), float(r["gross_traction_N"]),
+                                            float(r["sinkage_m"])))
+    for path in [p for p in a.results if not p.endswith(".csv")]:
         with h5py.File(path, "r") as f:
             if "summary" not in f:
                 print("skipping %s: no summary (unfinished run)" % path)
@@ -50,7 +63,16 @@ def main():
                         slip = float(line.split(":", 1)[1])
             rows[material].append((slip, s["net_traction"].attrs["mean"], s["gross_traction"].attrs["mean"],
                                    s["sinkage"].attrs["mean"]))
+    if a.materials:
+        keep = set(a.materials.split(","))
+        rows = {m: v for m, v in rows.items() if m in keep}
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    if a.reference:
+        with open(a.reference) as f:
+            ref = sorted((float(r["slip"]), float(r["net_traction_N"]), float(r["gross_traction_N"]),
+                          float(r["sinkage_m"])) for r in csv.DictReader(f))
+        for k, ax in enumerate(axes):
+            ax.plot([100 * p[0] for p in ref], [p[k + 1] for p in ref], "ks--", label="reference")
     labels = ["net traction (N)", "gross traction (N)", "sinkage (m)"]
     for material, pts in sorted(rows.items()):
         pts.sort()
