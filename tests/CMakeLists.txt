@@ -14,6 +14,7 @@ add_executable(grit_tests
   unit/granular/TestNeighborGrid.cpp
   unit/granular/TestMaterial.cpp
   unit/granular/TestPluginLoading.cpp
+  unit/granular/TestWallRemoval.cpp
   unit/rigid/TestMeshImport.cpp
   unit/rigid/TestRigidWorld.cpp
   unit/coupling/TestMeshWall.cpp

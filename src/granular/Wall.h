@@ -36,6 +36,8 @@ public:
     /// Sets what Motion() reports (m): restoring a checkpoint.
     virtual void RestoreMotion(Real) {}
     MaterialId material = 0;
+    /// A removed wall touches nothing (GranularWorld::RemoveWall); it keeps its index.
+    bool removed = false;
 };
 
 /// Infinite fixed plane through `point` with unit `normal` facing the particles. `velocity` (m/s) is

@@ -57,6 +57,15 @@ std::size_t GranularWorld::AddWall(std::unique_ptr<Wall> wall)
     return mWalls.size() - 1;
 }
 
+void GranularWorld::RemoveWall(std::size_t k)
+{
+    Require(k < mWalls.size(), "world: no wall ", k);
+    // From the next force evaluation on it touches nothing; its contacts end (history dropped at the
+    // next rebuild, forced now so no stale candidate lingers).
+    mWalls[k]->removed = true;
+    mForceRebuild = true;
+}
+
 void GranularWorld::SetContactModel(std::unique_ptr<ContactModel> model)
 {
     Require(model != nullptr, "world: contact model is null");
@@ -168,9 +177,11 @@ void GranularWorld::Rebuild()
         for (std::size_t s = ns * t / nt; s < ns * (t + 1) / nt; ++s)
             for (std::size_t w = 0; w < mWalls.size(); ++w)
             {
-                int slots = std::min(
-                    mWalls[w]->Query(P.spherePosition[s], P.sphereRadius[s], margin, g, kMaxWallSlots),
-                    kMaxWallSlots);
+                int slots = mWalls[w]->removed
+                                ? 0
+                                : std::min(mWalls[w]->Query(P.spherePosition[s], P.sphereRadius[s], margin, g,
+                                                            kMaxWallSlots),
+                                           kMaxWallSlots);
                 const std::uint64_t first = WallKey(std::uint32_t(s), std::uint32_t(w), 0);
                 for (auto it = std::lower_bound(old.key.begin(), old.key.end(), first);
                      it != old.key.end() && (*it >> 8) == (first >> 8); ++it)
@@ -190,6 +201,7 @@ void GranularWorld::Rebuild()
     BuildIndex();
     mReference = P.spherePosition;
     mStepsSinceRebuild = 0;
+    mForceRebuild = false;
     ++mRebuilds;
 }
 
@@ -247,7 +259,11 @@ GranularWorld::Checkpoint GranularWorld::SaveCheckpoint()
     c.externalForce = P.externalForce;
     c.reference = mReference;
     for (const auto& w : mWalls)
+    {
         c.wallMotion.push_back(w->Motion());
+        c.wallRemoved.push_back(w->removed ? 1 : 0);
+    }
+    c.forceRebuild = mForceRebuild;
     c.pairs = mPairs;
     c.walls = mWallContacts;
     c.time = mTime;
@@ -284,7 +300,11 @@ void GranularWorld::RestoreCheckpoint(const Checkpoint& c)
     P.UpdateSpherePositions();
     mReference = c.reference;
     for (std::size_t k = 0; k < mWalls.size(); ++k)
+    {
         mWalls[k]->RestoreMotion(c.wallMotion[k]);
+        mWalls[k]->removed = k < c.wallRemoved.size() && c.wallRemoved[k] != 0;
+    }
+    mForceRebuild = c.forceRebuild;
     mPairs = c.pairs;
     mWallContacts = c.walls;
     mTime = c.time;
@@ -298,6 +318,7 @@ void GranularWorld::RestoreCheckpoint(const Checkpoint& c)
 
 bool GranularWorld::NeedRebuild(Real worstDisplacement2) const
 {
+    if (mForceRebuild) return true;
     if (mSettings.rebuildEvery > 0 && mStepsSinceRebuild >= mSettings.rebuildEvery) return true;
     const Real half = 0.5 * mSkin;
     return worstDisplacement2 > half * half;
@@ -492,8 +513,9 @@ void GranularWorld::UpdateWallGeometry()
         const std::uint32_t k0 = mWallGroupStart[g], k1 = mWallGroupStart[g + 1];
         const SphereKinematics& A = K[KeyFirst(C.key[k0])];
         WallContactGeometry found[kMaxWallSlots];
-        const int n = std::min(mWalls[KeyWall(C.key[k0])]->Query(A.x, A.r, mRange, found, kMaxWallSlots),
-                               kMaxWallSlots);
+        const Wall& wall = *mWalls[KeyWall(C.key[k0])];
+        const int n =
+            wall.removed ? 0 : std::min(wall.Query(A.x, A.r, mRange, found, kMaxWallSlots), kMaxWallSlots);
         bool taken[kMaxWallSlots] = {};
         int assigned[kMaxWallSlots];
         for (std::uint32_t k = k0; k < k1; ++k)

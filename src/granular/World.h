@@ -45,6 +45,8 @@ public:
     /// Adds a wall; returns its index.
     std::size_t AddWall(std::unique_ptr<Wall> wall);
     Wall& GetWall(std::size_t k) { return *mWalls.at(k); }
+    /// Takes wall k away (a gate opened, a box lifted): it touches nothing from the next step on.
+    void RemoveWall(std::size_t k);
     void SetContactModel(std::unique_ptr<ContactModel> model);
     const ContactModel* Model() const { return mModel.get(); }
 
@@ -106,6 +108,8 @@ public:
         std::uint64_t step = 0;
         std::size_t rebuilds = 0, stepsSinceRebuild = 0;
         bool wallOverflow = false;
+        std::vector<std::uint8_t> wallRemoved;
+        bool forceRebuild = false;
     };
     Checkpoint SaveCheckpoint();
     void RestoreCheckpoint(const Checkpoint& c);
@@ -140,6 +144,7 @@ private:
     std::uint64_t mStep = 0;
     std::size_t mRebuilds = 0, mStepsSinceRebuild = 0;
     bool mDirty = true;
+    bool mForceRebuild = false; // a wall was removed: rebuild the lists at the next step
     PhaseTimes mTimes;
 };
 

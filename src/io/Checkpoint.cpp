@@ -119,6 +119,8 @@ void WriteCheckpoint(const std::string& path, const CheckpointData& d)
         h5::WriteVectors(g.Id(), "reference", w.reference);
         WriteReals(g.Id(), "rolling_moment", w.rollingMoment);
         WriteReals(g.Id(), "wall_motion", w.wallMotion);
+        h5::Write(g.Id(), "wall_removed", w.wallRemoved.data(), {hsize_t(w.wallRemoved.size())});
+        h5::SetAttr(g.Id(), "force_rebuild", (long long)(w.forceRebuild ? 1 : 0));
         WriteContacts(g.Id(), "pairs", w.pairs);
         WriteContacts(g.Id(), "walls", w.walls);
         WriteReals(root, "rigid", d.rigid);
@@ -157,6 +159,8 @@ CheckpointData ReadCheckpoint(const std::string& path)
     w.reference = h5::ReadVectors(g.Id(), "reference");
     w.rollingMoment = h5::ReadReal(g.Id(), "rolling_moment");
     w.wallMotion = h5::ReadReal(g.Id(), "wall_motion");
+    w.wallRemoved = h5::ReadU8(g.Id(), "wall_removed");
+    w.forceRebuild = h5::GetAttrInt(g.Id(), "force_rebuild") != 0;
     w.pairs = ReadContacts(g.Id(), "pairs");
     w.walls = ReadContacts(g.Id(), "walls");
     d.rigid = h5::ReadReal(root, "rigid");

@@ -202,6 +202,7 @@ void ReadWalls(const SceneReader& root, Scene& s)
         w.type = r.Choice("type", {"plane", "box", "mesh"});
         w.material = MaterialRef(r, "material", s);
         w.record = r.Bool("record", false);
+        w.until = r.Number("until", Range::Positive(), "s", 0.0);
         if (w.type == "plane")
         {
             w.point = r.Vector("point", "m");
@@ -267,6 +268,14 @@ void ReadBed(const SceneReader& root, Scene& s)
     b.timeStepFraction = r.Number("time_step_fraction", {0, 1, true, false}, "of the Rayleigh step", 0.2);
     b.seed = std::uint64_t(r.Integer("seed", 0, 1L << 62, 1));
     r.Finish();
+    // What a run does with the bin is not part of the bed, so it has its own top-level key.
+    if (root.Has("bin_release"))
+    {
+        const SceneReader run = root.Map("bin_release");
+        b.removeSide = run.Choice("side", {"x_lo", "x_hi", "y_lo", "y_hi"});
+        b.removeAt = run.Number("time", Range::NonNegative(), "s");
+        run.Finish();
+    }
     // What the bed is, not where it is stored: a saved bed moved or shared keeps matching.
     SceneNode section = r.Node();
     std::erase_if(section.map, [](const auto& kv) { return kv.first == "file"; });
@@ -411,6 +420,8 @@ Scene ReadScene(const SceneNode& tree, const std::string& file)
     if (root.Has("particles")) ReadParticles(root, s);
     if (root.Has("walls")) ReadWalls(root, s);
     if (root.Has("bed")) ReadBed(root, s);
+    if (!s.bed && root.Has("bin_release"))
+        root.Error("bin_release", "a scene with a 'bed' (it opens a side of the bin)");
     if (root.Has("wheel")) ReadWheel(root, s);
     ReadSolver(root, s);
     ReadOutput(root, s);

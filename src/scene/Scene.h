@@ -56,6 +56,7 @@ struct WallSpec
     Vec3 position = Vec3::Zero();                      ///< mesh placement, m
     Real meshScale = 1;                                ///< mesh units to m
     bool record = false;                               ///< its force goes to the timeseries
+    Real until = 0;                                    ///< s: removed at this time (0: never)
 };
 
 struct BedSpec
@@ -72,6 +73,8 @@ struct BedSpec
     Real timeStepFraction = 0.2; ///< of the Rayleigh step, while building
     std::uint64_t seed = 1;
     std::string sectionText; ///< the bed section as YAML (a saved bed must match it)
+    std::string removeSide;  ///< during a run: bin side taken away (x_lo, x_hi, y_lo, y_hi), or ""
+    Real removeAt = 0;       ///< s: when it goes
 };
 
 struct WheelSpec

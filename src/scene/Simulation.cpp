@@ -25,7 +25,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
         for (auto& w : MakeBoxWalls(mScene.bed->lo,
                                     Vec3(mScene.bed->hi.x(), mScene.bed->hi.y(), mScene.bed->hi.z() + 10.0),
                                     mSoil->Materials().Find(mScene.bed->wallMaterial), false))
-            mSoil->AddWall(std::move(w));
+            mBinWalls.push_back(mSoil->AddWall(std::move(w)));
         mSurface = mBed->surface;
     }
     mRayleigh = mSoil->RayleighTimeStep();
@@ -73,6 +73,19 @@ Simulation::~Simulation() = default;
 
 void Simulation::Step()
 {
+    // Walls with an end time go at the start of the first step that begins at or after it.
+    for (std::size_t k = 0; k < mScene.walls.size(); ++k)
+        if (mScene.walls[k].until > 0 && mSoil->Time() >= mScene.walls[k].until - 0.5 * mSoil->TimeStep())
+            for (std::size_t id : mWallIds[k])
+                if (!mSoil->GetWall(id).removed) mSoil->RemoveWall(id);
+    if (mScene.bed && !mScene.bed->removeSide.empty() &&
+        mSoil->Time() >= mScene.bed->removeAt - 0.5 * mSoil->TimeStep())
+    {
+        const char* sides[] = {"x_lo", "x_hi", "y_lo", "y_hi"};
+        for (std::size_t k = 0; k < 4; ++k)
+            if (mScene.bed->removeSide == sides[k] && !mSoil->GetWall(mBinWalls[k]).removed)
+                mSoil->RemoveWall(mBinWalls[k]);
+    }
     if (mRig)
         mRig->Step();
     else

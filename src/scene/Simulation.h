@@ -61,6 +61,7 @@ private:
     std::unique_ptr<SavedBed> mBed;
     TriangleMesh mWheelMesh;
     std::vector<std::vector<std::size_t>> mWallIds;
+    std::vector<std::size_t> mBinWalls; // x_lo, x_hi, y_lo, y_hi, floor
     std::vector<std::string> mColumns;
     Real mSurface = 0, mRayleigh = 0;
 };
