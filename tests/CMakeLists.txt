@@ -17,11 +17,13 @@ add_executable(grit_tests
   unit/granular/TestWallRemoval.cpp
   unit/rigid/TestMeshImport.cpp
   unit/rigid/TestRigidWorld.cpp
+  unit/rigid/TestMeshMass.cpp
   unit/coupling/TestMeshWall.cpp
   unit/coupling/TestWheelRig.cpp
   unit/scene/TestSceneErrors.cpp
   unit/scene/TestSceneRoundTrip.cpp
   unit/scene/TestBedFactory.cpp
+  unit/scene/TestSceneWheel.cpp
   unit/app/TestResume.cpp
 )
 target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

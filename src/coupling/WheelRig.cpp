@@ -22,8 +22,9 @@ WheelRig::WheelRig(GranularWorld& soil, RigidWorld& rigid, const TriangleMesh& w
     w.mass = s.mass;
     // A solid cylinder about y: I_y = m r^2 / 2, I_x = I_z = m (3 r^2 + W^2) / 12.
     const Real r = s.radius, W = s.width;
-    w.inertia =
-        Vec3(s.mass * (3 * r * r + W * W) / 12, s.mass * r * r / 2, s.mass * (3 * r * r + W * W) / 12);
+    w.inertia = s.inertia.isZero(0) ? Vec3(s.mass * (3 * r * r + W * W) / 12, s.mass * r * r / 2,
+                                           s.mass * (3 * r * r + W * W) / 12)
+                                    : s.inertia;
     w.position = s.start;
     mWheel = rigid.AddBody(w);
     mJoint = rigid.AddWheelJoint(mCarriage, mWheel, 0.0, s.maxMotorTorque);

@@ -19,6 +19,9 @@ struct WheelRigSettings
     Real mass = 99.93;         ///< kg: weight 980.33 N under 9.81 m/s^2
     Vec3 start = Vec3::Zero(); ///< wheel centre at t = 0, m
     Real maxMotorTorque = 1e5; ///< N m
+    /// Principal moments about the wheel frame's x, y (axle), z, kg m^2; zero: a solid cylinder of
+    /// this radius, width and mass.
+    Vec3 inertia = Vec3::Zero();
 };
 
 /// What the rig measures each step (paper Eqs. 14-16), SI units.

@@ -291,7 +291,25 @@ void ReadWheel(const SceneReader& root, Scene& s)
     w.material = MaterialRef(r, "material", s);
     w.radius = r.Number("radius", Range::Positive(), "m");
     w.width = r.Number("width", Range::Positive(), "m");
-    w.mass = r.Number("mass", Range::Positive(), "kg");
+    if (r.Has("mass") == r.Has("density"))
+        root.Error("wheel", "exactly one of 'mass' (kg) and 'density' (kg/m^3)");
+    w.mass = r.Number("mass", Range::Positive(), "kg", 0.0);
+    w.density = r.Number("density", Range::Positive(), "kg/m^3", 0.0);
+    if (r.Has("inertia"))
+    {
+        const SceneNode* n = r.Node().Find("inertia");
+        if (n->kind == SceneNode::Kind::Scalar)
+            w.inertiaFrom = r.Choice("inertia", {"cylinder", "mesh"});
+        else
+        {
+            w.inertia = r.Vector("inertia", "kg m^2: principal moments about x, y (axle), z");
+            if (!(w.inertia.array() > 0).all())
+                r.Error("inertia", "three positive moments (kg m^2), 'cylinder' or 'mesh'");
+            w.inertiaFrom = "given";
+        }
+    }
+    if (w.density > 0 && w.inertiaFrom == "cylinder" && !r.Has("inertia"))
+        w.inertiaFrom = "mesh"; // a density means the mesh's own solid
     w.startX = r.Number("start_x", Range::Any(), "m");
     w.clearance = r.Number("clearance", Range::Any(), "m");
     w.maxMotorTorque = r.Number("max_motor_torque", Range::Positive(), "N m", 1e5);

@@ -80,7 +80,10 @@ struct BedSpec
 struct WheelSpec
 {
     std::string mesh, material;
-    Real radius = 0, width = 0, mass = 0; ///< m, m, kg
+    Real radius = 0, width = 0, mass = 0; ///< m, m, kg (mass 0: from density and the mesh volume)
+    Real density = 0;                     ///< kg/m^3, when the mass is not given
+    Vec3 inertia = Vec3::Zero();          ///< principal moments, kg m^2 (zero: see inertiaFrom)
+    std::string inertiaFrom = "cylinder"; ///< "cylinder" (solid, radius x width), "mesh", or "given"
     Real startX = 0;                      ///< wheel centre x at t = 0, m
     Real clearance = 0;                   ///< lowest point above the bed surface at t = 0, m
     Real maxMotorTorque = 1e5;            ///< N m

@@ -3,6 +3,7 @@
 #include "BuiltinDrivers.h"
 #include "core/Error.h"
 #include "rigid/MeshImport.h"
+#include "rigid/MeshMass.h"
 #include "scene/BedFactory.h"
 #include "scene/SceneBuild.h"
 
@@ -51,14 +52,26 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
         WheelRigSettings rs;
         rs.radius = ws.radius;
         rs.width = ws.width;
-        rs.mass = ws.mass;
         rs.maxMotorTorque = ws.maxMotorTorque;
+        mWheelMesh = LoadMesh(ws.mesh);
+        rs.mass = ws.mass;
+        if (ws.density > 0 || ws.inertiaFrom == "mesh")
+        {
+            // The mesh's solid: its volume gives the mass (from a density), its second moments the
+            // inertia (scaled to the mass). The body frame must be its centre of mass.
+            const MeshMass mm = ComputeMeshMass(mWheelMesh, ws.mesh);
+            Require(mm.centerOfMass.norm() < 1e-3 * ws.radius, ws.mesh,
+                    ": the wheel mesh's centre of mass is ", mm.centerOfMass.norm(),
+                    " m from its origin; the wheel frame must be centred on it");
+            if (ws.density > 0) rs.mass = ws.density * mm.volume;
+            if (ws.inertiaFrom == "mesh") rs.inertia = rs.mass / mm.volume * mm.inertiaAtCom.diagonal();
+        }
+        if (ws.inertiaFrom == "given") rs.inertia = ws.inertia;
         rs.start = Vec3(ws.startX, 0.5 * (mScene.bed->lo.y() + mScene.bed->hi.y()),
                         mSurface + ws.radius + ws.clearance);
         std::map<std::string, std::string> values(ws.driverSettings.begin(), ws.driverSettings.end());
         auto driver = MakeBuiltinDriverRegistry().Create(
             ws.driver, PluginSettings(ws.driverWhere + ": wheel.driver.settings", values));
-        mWheelMesh = LoadMesh(ws.mesh);
         mRig = std::make_unique<WheelRig>(*mSoil, *mRigid, mWheelMesh, mSoil->Materials().Find(ws.material),
                                           rs, std::move(driver));
         for (const char* q : {"x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"})
