@@ -263,7 +263,10 @@ std::size_t RigidWorld::AddWheelJoint(BodyHandle carriage, BodyHandle wheel, Rea
     btTransform fa = a.getWorldTransform().inverse() * b.getWorldTransform();
     btTransform fb;
     fb.setIdentity();
-    auto j = std::make_unique<btGeneric6DofSpring2Constraint>(a, b, fa, fb, RO_XYZ);
+    // Euler order X, Z, Y: the free axle angle (y) comes last, so it may turn without limit; the
+    // middle angle of a 6dof2 decomposition is confined to +-pi/2 (with X, Y, Z the joint broke as the
+    // wheel passed a quarter turn). The locked x and z stay near 0, far from that limit.
+    auto j = std::make_unique<btGeneric6DofSpring2Constraint>(a, b, fa, fb, RO_XZY);
     j->setLinearLowerLimit(btVector3(0, 0, 1)); // x, y locked; z lower > upper: free
     j->setLinearUpperLimit(btVector3(0, 0, -1));
     j->setAngularLowerLimit(btVector3(0, 1, 0)); // rotation about y free, x and z locked

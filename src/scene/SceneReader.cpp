@@ -285,7 +285,7 @@ std::vector<std::pair<std::string, std::string>> SceneReader::ScalarMap(const st
 void SceneReader::Finish() const
 {
     for (const auto& [k, v] : mNode->map)
-        if (mRead->count(k) == 0)
+        if (mRead->count(k) == 0 && v.kind != SceneNode::Kind::Null) // `key: ~` means absent
         {
             std::string known;
             for (const auto& r : *mRead)

@@ -73,3 +73,34 @@ TEST_CASE("Wheel rig: slider free in z, locked in x and y to the moving carriage
     CHECK(w.AngularVelocity(wheel).y() == Approx(omega).epsilon(0.01));
     CHECK(w.MotorTorque(j) == Approx(150).epsilon(0.02));
 }
+
+TEST_CASE("The driven axle turns through many revolutions without the joint breaking", "[rigid]")
+{
+    // A 6dof2 joint confines the middle Euler angle to +-pi/2; the axle angle must not be that one.
+    const Real dt = GENERATE(2.07e-5, 1e-4);
+    const Real omega = 5.0;
+    RigidWorld w(Vec3(0, 0, -9.81));
+    RigidBodyDesc c;
+    c.motion = BodyMotion::Kinematic;
+    const BodyHandle carriage = w.AddBody(c), wheel = w.AddBody(Wheel(Vec3::Zero()));
+    const std::size_t j = w.AddWheelJoint(carriage, wheel, omega, 1e5);
+    w.SetSliderDrive(j, 0.0, 1e5); // hold the height: only the axle moves
+    const int n = int(3.0 / dt);   // 15 rad, more than two revolutions
+    Real worst = 0;
+    for (int k = 1; k <= n; ++k)
+    {
+        w.SetKinematicState(carriage, Vec3::Zero(), Quat::Identity(), Vec3::Zero(), Vec3::Zero());
+        w.Step(dt);
+        const Vec3 av = w.AngularVelocity(wheel);
+        // After the spin-up (the motor's torque limit takes a few steps to reach omega).
+        if (k * dt > 0.01)
+            worst = std::max(worst, std::max(std::abs(av.y() - omega), Vec3(av.x(), 0, av.z()).norm()));
+    }
+    INFO("dt = " << dt);
+    CHECK(worst < 1e-3 * omega);
+    // Orientation: a pure turn about y by omega t (mod 2 pi), within float precision.
+    const Quat q = w.Orientation(wheel);
+    const Quat want(Eigen::AngleAxisd(omega * n * dt, Vec3::UnitY()));
+    CHECK(q.angularDistance(want) < 1e-3);
+    CHECK(w.Position(wheel).norm() < 1e-4);
+}
