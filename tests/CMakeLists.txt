@@ -18,6 +18,7 @@ add_executable(grit_tests
   unit/rigid/TestMeshImport.cpp
   unit/rigid/TestRigidWorld.cpp
   unit/rigid/TestMeshMass.cpp
+  unit/rigid/TestRigidJoints.cpp
   unit/coupling/TestMeshWall.cpp
   unit/coupling/TestWheelRig.cpp
   unit/scene/TestSceneErrors.cpp

@@ -42,6 +42,11 @@ struct RigidWorld::Impl
     std::vector<std::unique_ptr<btGeneric6DofSpring2Constraint>> joints;
     std::vector<std::unique_ptr<btJointFeedback>> feedback;
     std::vector<Vec3> force, torque;
+    // Bullet shapes of bodies that take part in Bullet contacts, and meshes they refer to.
+    std::vector<std::unique_ptr<btCollisionShape>> shapes;
+    std::vector<std::unique_ptr<btTriangleMesh>> triangleMeshes;
+    std::vector<JointDesc::Type> jointTypes;
+    Real lastDt = 0;
 
     btRigidBody& Body(BodyHandle b)
     {
@@ -87,8 +92,37 @@ BodyHandle RigidWorld::AddBody(const RigidBodyDesc& d)
     t.setOrigin(ToBt(d.position));
     t.setRotation(ToBt(d.orientation.normalized()));
     auto state = std::make_unique<btDefaultMotionState>(t);
-    btRigidBody::btRigidBodyConstructionInfo info(dynamic ? btScalar(d.mass) : 0, state.get(),
-                                                  &mImpl->emptyShape,
+    btCollisionShape* shape = &mImpl->emptyShape;
+    const CollisionShape& cs = d.shape;
+    using ST = CollisionShape::Type;
+    if (cs.type == ST::Box)
+    {
+        Require((cs.halfExtents.array() > 0).all(), "rigid body: box half extents must be positive (m)");
+        mImpl->shapes.push_back(std::make_unique<btBoxShape>(ToBt(cs.halfExtents)));
+    }
+    else if (cs.type == ST::Sphere)
+    {
+        Require(cs.radius > 0, "rigid body: sphere radius must be positive (m)");
+        mImpl->shapes.push_back(std::make_unique<btSphereShape>(btScalar(cs.radius)));
+    }
+    else if (cs.type == ST::Cylinder)
+    {
+        Require(cs.radius > 0 && cs.halfWidth > 0,
+                "rigid body: cylinder radius and half width must be positive (m)");
+        mImpl->shapes.push_back(std::make_unique<btCylinderShape>(
+            btVector3(btScalar(cs.radius), btScalar(cs.halfWidth), btScalar(cs.radius))));
+    }
+    else if (cs.type == ST::Convex)
+    {
+        Require(cs.mesh.vertices.size() >= 4, "rigid body: a convex shape needs at least four vertices");
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (const Vec3& v : cs.mesh.vertices)
+            hull->addPoint(ToBt(v), false);
+        hull->recalcLocalAabb();
+        mImpl->shapes.push_back(std::move(hull));
+    }
+    if (cs.type != ST::None) shape = mImpl->shapes.back().get();
+    btRigidBody::btRigidBodyConstructionInfo info(dynamic ? btScalar(d.mass) : 0, state.get(), shape,
                                                   dynamic ? ToBt(d.inertia) : btVector3(0, 0, 0));
     auto body = std::make_unique<btRigidBody>(info);
     body->setActivationState(DISABLE_DEACTIVATION);
@@ -99,8 +133,14 @@ BodyHandle RigidWorld::AddBody(const RigidBodyDesc& d)
         body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     body->setLinearVelocity(ToBt(d.velocity));
     body->setAngularVelocity(ToBt(d.angularVelocity));
-    // No Bullet contacts for grit bodies: soil forces are external wrenches.
-    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+    // Without a shape no Bullet contacts: soil forces are external wrenches.
+    if (cs.type == ST::None)
+        body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+    else
+    {
+        body->setFriction(btScalar(cs.friction));
+        body->setRestitution(btScalar(cs.restitution));
+    }
     mImpl->world.addRigidBody(body.get());
     mImpl->states.push_back(std::move(state));
     mImpl->bodies.push_back(std::move(body));
@@ -148,6 +188,7 @@ void RigidWorld::Step(Real dt)
     }
     // One fixed substep of exactly dt: grit and Bullet advance in lockstep.
     mImpl->world.stepSimulation(btScalar(dt), 0, btScalar(dt));
+    mImpl->lastDt = dt;
 }
 
 Vec3 RigidWorld::Position(BodyHandle b) const
@@ -255,6 +296,143 @@ void RigidWorld::LoadState(const std::vector<Real>& state)
     }
 }
 
+BodyHandle RigidWorld::AddStaticMesh(const TriangleMesh& mesh, Real friction)
+{
+    Require(!mesh.triangles.empty(), "static mesh: no triangles");
+    Require(std::isfinite(friction) && friction >= 0, "static mesh: friction must be >= 0");
+    auto tm = std::make_unique<btTriangleMesh>();
+    for (const auto& t : mesh.triangles)
+        tm->addTriangle(ToBt(mesh.vertices[t[0]]), ToBt(mesh.vertices[t[1]]), ToBt(mesh.vertices[t[2]]));
+    auto shape = std::make_unique<btBvhTriangleMeshShape>(tm.get(), true);
+    btTransform t;
+    t.setIdentity();
+    auto state = std::make_unique<btDefaultMotionState>(t);
+    btRigidBody::btRigidBodyConstructionInfo info(0, state.get(), shape.get(), btVector3(0, 0, 0));
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    body->setFriction(btScalar(friction));
+    mImpl->world.addRigidBody(body.get());
+    mImpl->triangleMeshes.push_back(std::move(tm));
+    mImpl->shapes.push_back(std::move(shape));
+    mImpl->states.push_back(std::move(state));
+    mImpl->bodies.push_back(std::move(body));
+    mImpl->force.push_back(Vec3::Zero());
+    mImpl->torque.push_back(Vec3::Zero());
+    return BodyHandle(mImpl->bodies.size() - 1);
+}
+
+std::size_t RigidWorld::AddJoint(const JointDesc& d)
+{
+    btRigidBody& a = mImpl->Body(d.a);
+    btRigidBody& b = mImpl->Body(d.b);
+    Require(d.a != d.b, "joint: both ends are body ", d.a);
+    Require(d.anchor.allFinite() && d.axis.allFinite() && d.axis.norm() > 1e-12,
+            "joint: anchor and a non-zero axis must be finite");
+    Require(d.stiffness >= 0 && d.damping >= 0 && d.maxMotorTorque >= 0,
+            "joint: stiffness, damping and motor torque must be >= 0");
+    // Joint frame: its y axis along the joint axis, origin at the anchor, the same in both bodies.
+    const Vec3 y = d.axis.normalized();
+    const Vec3 x = (std::abs(y.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ()).cross(y).normalized();
+    const Vec3 z = x.cross(y);
+    btMatrix3x3 basis(btScalar(x.x()), btScalar(y.x()), btScalar(z.x()), btScalar(x.y()), btScalar(y.y()),
+                      btScalar(z.y()), btScalar(x.z()), btScalar(y.z()), btScalar(z.z()));
+    const btTransform frame(basis, ToBt(d.anchor));
+    const btTransform fa = a.getWorldTransform().inverse() * frame,
+                      fb = b.getWorldTransform().inverse() * frame;
+    // Euler order X-Z-Y keeps the free rotation (y) off the middle angle, which 6dof2 confines to
+    // +-pi/2 (see AddWheelJoint).
+    auto j = std::make_unique<btGeneric6DofSpring2Constraint>(a, b, fa, fb, RO_XZY);
+    j->setLinearLowerLimit(btVector3(0, 0, 0));
+    j->setLinearUpperLimit(btVector3(0, 0, 0));
+    j->setAngularLowerLimit(btVector3(0, 0, 0));
+    j->setAngularUpperLimit(btVector3(0, 0, 0));
+    if (d.type == JointDesc::Type::Revolute)
+    {
+        j->setAngularLowerLimit(btVector3(0, 1, 0)); // lower > upper: free
+        j->setAngularUpperLimit(btVector3(0, -1, 0));
+        if (d.motor)
+        {
+            j->enableMotor(4, true);
+            j->setTargetVelocity(4, btScalar(-d.motorSpeed)); // Bullet's sign, as in AddWheelJoint
+            j->setMaxMotorForce(4, btScalar(d.maxMotorTorque));
+        }
+    }
+    else if (d.type == JointDesc::Type::Prismatic)
+    {
+        j->setLinearLowerLimit(btVector3(0, 1, 0));
+        j->setLinearUpperLimit(btVector3(0, -1, 0));
+        if (d.stiffness > 0)
+        {
+            j->enableSpring(1, true);
+            j->setStiffness(1, btScalar(d.stiffness));
+            j->setDamping(1, btScalar(d.damping));
+            j->setEquilibriumPoint(1, 0);
+        }
+    }
+    auto fbk = std::make_unique<btJointFeedback>();
+    j->setJointFeedback(fbk.get());
+    j->enableFeedback(true);
+    mImpl->world.addConstraint(j.get(), true);
+    mImpl->joints.push_back(std::move(j));
+    mImpl->feedback.push_back(std::move(fbk));
+    mImpl->jointTypes.push_back(d.type);
+    return mImpl->joints.size() - 1;
+}
+
+void RigidWorld::SetJointMotor(std::size_t joint, Real speed, Real maxTorque)
+{
+    Require(joint < mImpl->joints.size() && mImpl->jointTypes[joint] == JointDesc::Type::Revolute,
+            "rigid world: joint ", joint, " is not a revolute joint");
+    auto& j = *mImpl->joints[joint];
+    j.enableMotor(4, maxTorque > 0);
+    j.setTargetVelocity(4, btScalar(-speed));
+    j.setMaxMotorForce(4, btScalar(maxTorque));
+}
+
+Real RigidWorld::JointTorque(std::size_t joint) const
+{
+    return MotorTorque(joint);
+}
+
+Vec3 RigidWorld::JointForce(std::size_t joint) const
+{
+    Require(joint < mImpl->joints.size(), "rigid world: unknown joint ", joint);
+    return FromBt(mImpl->feedback[joint]->m_appliedForceBodyB);
+}
+
+Real RigidWorld::JointTranslation(std::size_t joint) const
+{
+    Require(joint < mImpl->joints.size(), "rigid world: unknown joint ", joint);
+    auto& j = *mImpl->joints[joint];
+    j.calculateTransforms();
+    return Real(j.getRelativePivotPosition(1));
+}
+
+Vec3 RigidWorld::ContactForce(BodyHandle b) const
+{
+    const btRigidBody& body = mImpl->Body(b);
+    Vec3 f = Vec3::Zero();
+    if (mImpl->lastDt <= 0) return f;
+    btDispatcher* d = mImpl->world.getDispatcher();
+    for (int m = 0; m < d->getNumManifolds(); ++m)
+    {
+        const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
+        const bool isA = pm->getBody0() == &body, isB = pm->getBody1() == &body;
+        if (!isA && !isB) continue;
+        for (int k = 0; k < pm->getNumContacts(); ++k)
+        {
+            const btManifoldPoint& p = pm->getContactPoint(k);
+            // The normal points from body 1 to body 0; impulses act on body 0 along it and along the
+            // friction directions, and oppositely on body 1.
+            const btVector3 impulse = p.m_normalWorldOnB * p.getAppliedImpulse() +
+                                      p.m_lateralFrictionDir1 * p.m_appliedImpulseLateral1 +
+                                      p.m_lateralFrictionDir2 * p.m_appliedImpulseLateral2;
+            f += (isA ? 1.0 : -1.0) * FromBt(impulse) / mImpl->lastDt;
+        }
+    }
+    return f;
+}
+
 std::size_t RigidWorld::AddWheelJoint(BodyHandle carriage, BodyHandle wheel, Real omega, Real maxTorque)
 {
     btRigidBody& a = mImpl->Body(carriage);
@@ -281,6 +459,7 @@ std::size_t RigidWorld::AddWheelJoint(BodyHandle carriage, BodyHandle wheel, Rea
     mImpl->world.addConstraint(j.get(), true);
     mImpl->joints.push_back(std::move(j));
     mImpl->feedback.push_back(std::move(fbk));
+    mImpl->jointTypes.push_back(JointDesc::Type::Revolute);
     return mImpl->joints.size() - 1;
 }
 

@@ -2,6 +2,7 @@
 // Bullet (single precision here) is used only in src/rigid; the rest of grit sees handles and Eigen.
 #pragma once
 
+#include "core/TriangleMesh.h"
 #include "core/Types.h"
 
 #include <memory>
@@ -21,6 +22,26 @@ enum class BodyMotion
     Static     ///< never moves
 };
 
+/// A body's shape for Bullet's own rigid contacts (against the ground and other shaped bodies).
+/// Bodies without one (the default) feel no Bullet contacts: only joints and external wrenches.
+struct CollisionShape
+{
+    enum class Type
+    {
+        None,
+        Box,      ///< half extents, m
+        Sphere,   ///< radius, m
+        Cylinder, ///< radius and half width along the body's y axis, m (a wheel)
+        Convex    ///< the convex hull of a mesh's vertices (body frame), m
+    };
+    Type type = Type::None;
+    Vec3 halfExtents = Vec3::Zero();
+    Real radius = 0, halfWidth = 0;
+    TriangleMesh mesh;
+    Real friction = 0.8;    ///< Coulomb coefficient against other Bullet shapes
+    Real restitution = 0.0; ///< Bullet's restitution
+};
+
 struct RigidBodyDesc
 {
     BodyMotion motion = BodyMotion::Dynamic;
@@ -30,6 +51,29 @@ struct RigidBodyDesc
     Quat orientation = Quat::Identity(); ///< body -> world
     Vec3 velocity = Vec3::Zero();        ///< m/s
     Vec3 angularVelocity = Vec3::Zero(); ///< rad/s, world
+    CollisionShape shape;                ///< none: no Bullet contacts
+};
+
+/// A joint between two bodies, placed at `anchor` (m, world) with `axis` (world unit vector) at the
+/// moment it is added. Revolute: rotation about the axis is free (optionally motor-driven);
+/// prismatic: translation along the axis is free (optionally on a spring-damper); fixed: nothing
+/// is free. Every other relative motion is locked.
+struct JointDesc
+{
+    enum class Type
+    {
+        Revolute,
+        Prismatic,
+        Fixed
+    };
+    Type type = Type::Revolute;
+    BodyHandle a = 0, b = 0;
+    Vec3 anchor = Vec3::Zero(), axis = Vec3::UnitY();
+    bool motor = false;      ///< revolute: a velocity motor
+    Real motorSpeed = 0;     ///< rad/s of b relative to a, right-handed about the axis
+    Real maxMotorTorque = 0; ///< N m
+    Real stiffness = 0;      ///< prismatic: N/m (0: no spring), rest length at the position it was added
+    Real damping = 0;        ///< prismatic: N s/m
 };
 
 /// Bullet world with no collision shapes between grit's bodies unless asked: soil forces enter only
@@ -56,6 +100,23 @@ public:
     Vec3 AngularVelocity(BodyHandle b) const;
     Real Mass(BodyHandle b) const;
     std::size_t BodyCount() const;
+
+    /// A static triangle mesh (the rigid ground: a plane, a ramp, a step) that shaped bodies touch
+    /// through Bullet's contacts, with Coulomb coefficient `friction`. Returns its body handle.
+    BodyHandle AddStaticMesh(const TriangleMesh& mesh, Real friction);
+    /// Adds a joint (see JointDesc); returns its index.
+    std::size_t AddJoint(const JointDesc& desc);
+    /// Revolute joints: motor target speed (rad/s, b relative to a about the axis) and torque limit
+    /// (N m); maxTorque 0 turns the motor off.
+    void SetJointMotor(std::size_t joint, Real speed, Real maxTorque);
+    /// Revolute: the torque (N m) the joint applied to b about its axis in the last Step.
+    Real JointTorque(std::size_t joint) const;
+    /// Force (N, world) the joint applied to b in the last Step.
+    Vec3 JointForce(std::size_t joint) const;
+    /// Prismatic: displacement of b along the axis from where it was added, m.
+    Real JointTranslation(std::size_t joint) const;
+    /// Sum of the contact forces (N, world) Bullet's contacts applied to body b in the last Step.
+    Vec3 ContactForce(BodyHandle b) const;
 
     /// Joins `wheel` to `carriage` by a vertical slider (z free, or driven when `drivenSlider`) and a
     /// revolute joint about the carriage's y axis driven at `omega` (rad/s) by a motor of at most
