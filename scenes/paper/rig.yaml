@@ -32,8 +32,8 @@ bed:
   distribution: gemm_sizes
   material: gemm${material}
   blocks: 5                 # the paper: five identical blocks along x
-  layers: 15                # each rained in as 0.6 m of loose lattice, about 4 cm settled
-  fill_height: 0.6          # m per layer (15 x 1296 clumps per block: the paper's 97152 in five)
+  layers: 11                # each rained in as 0.6 m of loose lattice, about 5.4 cm settled
+  fill_height: 0.6          # m per layer: 11 x 1296 clumps per block, about 0.6 m of soil
   block_settle_time: 0.5    # s per layer
   max_settle_time: 3.0      # s for the tiled bed
   kinetic_energy: 0.5       # J over about 1e5 clumps
