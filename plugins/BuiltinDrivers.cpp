@@ -1,6 +1,7 @@
 #include "BuiltinDrivers.h"
 
 #include "driver/ConstantSlip.h"
+#include "driver/JointDrivers.h"
 
 namespace grit
 {
@@ -20,7 +21,40 @@ const BuiltinDriver kBuiltinDrivers[] = {
      [](const PluginSettings& s) -> std::unique_ptr<WheelDriver>
      { return std::make_unique<ConstantSlipDriver>(ConstantSlipSettings::Parse(s)); }},
 };
+
+struct BuiltinJointDriver
+{
+    const char* name;
+    const char* description;
+    std::unique_ptr<JointDriver> (*make)(const PluginSettings&);
+};
+
+// The checked-in table of built-in joint drivers (vehicles).
+const BuiltinJointDriver kBuiltinJointDrivers[] = {
+    {"constant_speed", "velocity motor at a constant speed (optionally ramped)",
+     [](const PluginSettings& s) -> std::unique_ptr<JointDriver>
+     { return std::make_unique<ConstantSpeedDriver>(s); }},
+    {"constant_torque", "a constant torque on the joint",
+     [](const PluginSettings& s) -> std::unique_ptr<JointDriver>
+     { return std::make_unique<ConstantTorqueDriver>(s); }},
+    {"speed_profile", "velocity motor following a piecewise-linear speed over time",
+     [](const PluginSettings& s) -> std::unique_ptr<JointDriver>
+     { return std::make_unique<SpeedProfileDriver>(s); }},
+};
 } // namespace
+
+void RegisterBuiltinJointDrivers(JointDriverRegistry& registry)
+{
+    for (const auto& d : kBuiltinJointDrivers)
+        registry.Register(d.name, d.description, d.make);
+}
+
+JointDriverRegistry MakeBuiltinJointDriverRegistry()
+{
+    JointDriverRegistry r;
+    RegisterBuiltinJointDrivers(r);
+    return r;
+}
 
 void RegisterBuiltinDrivers(DriverRegistry& registry)
 {

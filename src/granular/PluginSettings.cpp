@@ -39,6 +39,13 @@ Real PluginSettings::GetReal(const std::string& key, Real fallback) const
     return v;
 }
 
+std::string PluginSettings::GetText(const std::string& key, const std::string& fallback) const
+{
+    mRead.insert(key);
+    auto it = mValues.find(key);
+    return it == mValues.end() ? fallback : it->second;
+}
+
 void PluginSettings::Finish(const std::string& plugin) const
 {
     for (const auto& kv : mValues)

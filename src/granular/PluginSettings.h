@@ -27,6 +27,8 @@ public:
                           const std::string& fallback) const;
     /// Value of `key` as a finite number, or `fallback` when absent.
     Real GetReal(const std::string& key, Real fallback) const;
+    /// Value of `key` as text, or `fallback` when absent.
+    std::string GetText(const std::string& key, const std::string& fallback) const;
     /// Throws if a key was given that no Get* call asked for.
     void Finish(const std::string& plugin) const;
     const std::map<std::string, std::string>& Values() const { return mValues; }

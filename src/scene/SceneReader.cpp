@@ -276,8 +276,22 @@ std::vector<std::pair<std::string, std::string>> SceneReader::ScalarMap(const st
     std::vector<std::pair<std::string, std::string>> out;
     for (const auto& [k, v] : n.map)
     {
-        Require(v.kind == SceneNode::Kind::Scalar, DescribeAt(v, Child(key) + "." + k, "a plain value"));
-        out.emplace_back(k, v.scalar);
+        // Plugins take text: a list of plain values is passed as "a, b, c".
+        std::string text = v.scalar;
+        if (v.kind == SceneNode::Kind::Sequence)
+        {
+            text.clear();
+            for (const auto& item : v.seq)
+            {
+                Require(item.kind == SceneNode::Kind::Scalar,
+                        DescribeAt(item, Child(key) + "." + k, "a plain value"));
+                text += (text.empty() ? "" : ", ") + item.scalar;
+            }
+        }
+        else
+            Require(v.kind == SceneNode::Kind::Scalar,
+                    DescribeAt(v, Child(key) + "." + k, "a plain value or a list"));
+        out.emplace_back(k, text);
     }
     return out;
 }

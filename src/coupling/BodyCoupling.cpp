@@ -1,0 +1,77 @@
+#include "coupling/BodyCoupling.h"
+
+#include "core/Error.h"
+
+#include <memory>
+
+namespace grit
+{
+
+std::size_t BodyCoupling::Couple(BodyHandle b, const TriangleMesh& bodyMesh, MaterialId mat)
+{
+    auto mesh = std::make_unique<MeshWall>(bodyMesh, mat);
+    MeshWall* raw = mesh.get();
+    raw->SetPose(mRigid.Position(b), mRigid.Orientation(b));
+    raw->ResetMotion();
+    const std::size_t wall = mSoil.AddWall(std::move(mesh));
+    mBodies.push_back({b, wall, raw});
+    return mBodies.size() - 1;
+}
+
+void BodyCoupling::BeginStep()
+{
+    for (auto& c : mBodies)
+        c.mesh->SetPose(mRigid.Position(c.body), mRigid.Orientation(c.body), mRigid.Velocity(c.body),
+                        mRigid.AngularVelocity(c.body));
+}
+
+void BodyCoupling::EndSoil()
+{
+    for (auto& c : mBodies)
+    {
+        mSoil.WallWrench(c.wall, mRigid.Position(c.body), c.force, c.torque);
+        mRigid.SetExternalWrench(c.body, c.force, c.torque);
+    }
+}
+
+Real BodyCoupling::LowestPoint(std::size_t k) const
+{
+    const MeshWall& m = *mBodies[k].mesh;
+    const Mat3 R = m.Orientation().toRotationMatrix();
+    Real low = 1e300;
+    for (const Vec3& v : m.BodyMesh().vertices)
+        low = std::min(low, (m.Position() + R * v).z());
+    return low;
+}
+
+std::vector<Real> BodyCoupling::SaveState() const
+{
+    std::vector<Real> s;
+    for (const auto& c : mBodies)
+    {
+        const MeshWall& m = *c.mesh;
+        const Vec3 &x = m.Position(), &v = m.Velocity(), &w = m.AngularVelocity();
+        const Quat& q = m.Orientation();
+        s.insert(s.end(),
+                 {x.x(), x.y(), x.z(), q.w(), q.x(), q.y(), q.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z(),
+                  c.force.x(), c.force.y(), c.force.z(), c.torque.x(), c.torque.y(), c.torque.z()});
+    }
+    return s;
+}
+
+void BodyCoupling::LoadState(const std::vector<Real>& s)
+{
+    constexpr std::size_t kPer = 19;
+    Require(s.size() == kPer * mBodies.size(), "body coupling: saved state has ", s.size(),
+            " numbers, expected ", kPer * mBodies.size());
+    for (std::size_t k = 0; k < mBodies.size(); ++k)
+    {
+        const Real* p = &s[kPer * k];
+        mBodies[k].mesh->RestorePose(Vec3(p[0], p[1], p[2]), Quat(p[3], p[4], p[5], p[6]),
+                                     Vec3(p[7], p[8], p[9]), Vec3(p[10], p[11], p[12]));
+        mBodies[k].force = Vec3(p[13], p[14], p[15]);
+        mBodies[k].torque = Vec3(p[16], p[17], p[18]);
+    }
+}
+
+} // namespace grit
