@@ -76,6 +76,38 @@ def box_open_top(lx, ly, lz):
     return vs, fs
 
 
+def ground_with_pit(lx, ly, px0, px1, py0, py1, depth):
+    """Flat ground [-lx/2, lx/2] x [-ly/2, ly/2] at z = 0 facing up, with a rectangular pit
+    [px0, px1] x [py0, py1] of the given depth (its walls face inwards, its floor up)."""
+    x0, x1, y0, y1 = -lx / 2, lx / 2, -ly / 2, ly / 2
+    xs, ys = [x0, px0, px1, x1], [y0, py0, py1, y1]
+    vs, index = [], {}
+    for j, y in enumerate(ys):
+        for i, x in enumerate(xs):
+            index[(i, j)] = len(vs)
+            vs.append((x, y, 0.0))
+    fs = []
+    for j in range(3):
+        for i in range(3):
+            if i == 1 and j == 1:
+                continue  # the pit's mouth
+            a, b, c, d = index[(i, j)], index[(i + 1, j)], index[(i + 1, j + 1)], index[(i, j + 1)]
+            fs += [(a, b, c), (a, c, d)]
+    # Pit floor and walls.
+    top = [index[(1, 1)], index[(2, 1)], index[(2, 2)], index[(1, 2)]]
+    bot = []
+    for k in top:
+        x, y, _ = vs[k]
+        bot.append(len(vs))
+        vs.append((x, y, -depth))
+    fs += [(bot[0], bot[1], bot[2]), (bot[0], bot[2], bot[3])]
+    for k in range(4):
+        a, b = top[k], top[(k + 1) % 4]
+        c, d = bot[(k + 1) % 4], bot[k]
+        fs += [(a, d, c), (a, c, b)]
+    return vs, fs
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--segments", type=int, default=128, help="wheel rim segments (default 128)")
@@ -95,6 +127,14 @@ def main():
               f"grousered wheel D = 0.5349 m, W = 0.1699 m, {a.lugs} lugs 15 mm x 10 mm, {n} rim vertices")
     vs, fs = box_open_top(3.015, 0.48, 0.605)
     write_obj(os.path.join(a.out, "soil_box.obj"), vs, fs, "soil box 3.015 x 0.48 x 0.605 m, open top, inward normals")
+    vs, fs = cylinder(0.1, 0.08, 64)
+    write_obj(os.path.join(a.out, "rover_wheel.obj"), vs, fs, "rover wheel D = 0.2 m, W = 0.08 m, 64 segments")
+    vs, fs = ground_with_pit(6.0, 2.0, 0.0, 1.2, -0.4, 0.4, 0.12)
+    write_obj(os.path.join(a.out, "ground_pit.obj"), vs, fs,
+              "ground 6 x 2 m at z = 0 with a pit x 0 ... 1.2 m, y -0.4 ... 0.4 m, 0.12 m deep")
+    vs, fs = ground_with_pit(4.0, 2.0, -0.45, 0.45, -0.4, 0.4, 0.10)
+    write_obj(os.path.join(a.out, "ground_pit_short.obj"), vs, fs,
+              "ground 4 x 2 m at z = 0 with a pit x -0.45 ... 0.45 m, y -0.4 ... 0.4 m, 0.10 m deep")
     print(f"wrote wheel_smooth.obj ({a.segments} segments, facet error {err * 1e3:.3f} mm), wheel_grousered.obj, soil_box.obj")
 
 

@@ -61,19 +61,13 @@ CheckpointData Capture(Simulation& sim, const std::string& resultPath, std::size
     d.records = records;
     d.world = sim.Soil().SaveCheckpoint();
     if (sim.Rigid()) d.rigid = sim.Rigid()->SaveState();
-    if (sim.Rig()) d.rig = sim.Rig()->SaveState();
+    d.rig = sim.SaveCouplingState();
     return d;
 }
 
 std::vector<PlacedMesh> Placed(Simulation& sim)
 {
-    std::vector<PlacedMesh> out;
-    for (const auto& m : sim.Meshes())
-    {
-        const auto* wall = dynamic_cast<const MeshWall*>(&sim.Soil().GetWall(m.wall));
-        if (wall) out.push_back({m.name, m.mesh, wall->Position(), wall->Orientation()});
-    }
-    return out;
+    return sim.Meshes();
 }
 } // namespace
 
@@ -117,7 +111,7 @@ RunOutcome RunScene(const RunOptions& opt)
                 "(after includes, --set overrides and variables); resume with the same scene and overrides");
         sim.Soil().RestoreCheckpoint(cp.world);
         if (sim.Rigid()) sim.Rigid()->LoadState(cp.rigid);
-        if (sim.Rig()) sim.Rig()->LoadState(cp.rig);
+        sim.LoadCouplingState(cp.rig);
         out.resultPath = cp.resultPath;
         out.checkpointPath = opt.resume;
         result = std::make_unique<ResultFile>(cp.resultPath, sim.Columns(), cp.records, sim.StepCount());

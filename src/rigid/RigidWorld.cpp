@@ -157,6 +157,14 @@ void RigidWorld::SetExternalWrench(BodyHandle b, const Vec3& f, const Vec3& t)
     mImpl->torque[b] = t;
 }
 
+void RigidWorld::AddExternalWrench(BodyHandle b, const Vec3& f, const Vec3& t)
+{
+    mImpl->Body(b);
+    Require(f.allFinite() && t.allFinite(), "rigid body ", b, ": external wrench must be finite");
+    mImpl->force[b] += f;
+    mImpl->torque[b] += t;
+}
+
 void RigidWorld::SetKinematicState(BodyHandle b, const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w)
 {
     btRigidBody& body = mImpl->Body(b);
@@ -478,14 +486,18 @@ void RigidWorld::SetSliderDrive(std::size_t joint, Real velocity, Real maxForce)
     j.setMaxMotorForce(2, btScalar(maxForce));
 }
 
-Real RigidWorld::MotorTorque(std::size_t joint) const
+Vec3 RigidWorld::JointAxis(std::size_t joint) const
 {
     Require(joint < mImpl->joints.size(), "rigid world: unknown joint ", joint);
-    // The joint's torque on the wheel about the carriage's y axis: the motor is the only constraint
-    // acting about that axis.
-    const btVector3 axis = mImpl->joints[joint]->getRigidBodyA().getWorldTransform().getBasis() *
-                           mImpl->joints[joint]->getFrameOffsetA().getBasis().getColumn(1);
-    return Real(mImpl->feedback[joint]->m_appliedTorqueBodyB.dot(axis));
+    return FromBt(mImpl->joints[joint]->getRigidBodyA().getWorldTransform().getBasis() *
+                  mImpl->joints[joint]->getFrameOffsetA().getBasis().getColumn(1));
+}
+
+Real RigidWorld::MotorTorque(std::size_t joint) const
+{
+    // The joint's torque on the wheel about the joint axis (the frame's y): the motor is the only
+    // constraint acting about that axis.
+    return FromBt(mImpl->feedback[joint]->m_appliedTorqueBodyB).dot(JointAxis(joint));
 }
 
 } // namespace grit

@@ -89,6 +89,10 @@ public:
     BodyHandle AddBody(const RigidBodyDesc& desc);
     /// Force (N) through the COM and torque (N m, world) applied during the next Step only.
     void SetExternalWrench(BodyHandle b, const Vec3& force, const Vec3& torque);
+    /// Adds to the wrench set for the next Step (several sources on one body).
+    void AddExternalWrench(BodyHandle b, const Vec3& force, const Vec3& torque);
+    /// World direction of a joint's axis now (unit).
+    Vec3 JointAxis(std::size_t joint) const;
     /// Places a kinematic body (position m, orientation, velocities m/s and rad/s) for the next Step.
     void SetKinematicState(BodyHandle b, const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w);
     /// Advances by dt (s) in one Bullet substep.

@@ -71,21 +71,61 @@ std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string&
     return out;
 }
 
-std::vector<ExpectResult> Evaluate(const Scene& s, const Table& t)
+namespace
+{
+// A quantity is a column or a sum of columns ("a + b"): appends it as a column; "" if all are known,
+// else the first unknown name.
+std::string AddQuantity(Table& t, const std::string& quantity, int& column)
+{
+    std::vector<int> terms;
+    std::size_t pos = 0;
+    while (pos <= quantity.size())
+    {
+        std::size_t plus = quantity.find('+', pos);
+        if (plus == std::string::npos) plus = quantity.size();
+        std::string name = quantity.substr(pos, plus - pos);
+        name.erase(0, name.find_first_not_of(' '));
+        name.erase(name.find_last_not_of(' ') + 1);
+        const int c = t.Column(name);
+        if (c < 0) return name;
+        terms.push_back(c);
+        pos = plus + 1;
+    }
+    if (terms.size() == 1)
+    {
+        column = terms[0];
+        return "";
+    }
+    t.columns.push_back(quantity);
+    for (auto& row : t.rows)
+    {
+        Real sum = 0;
+        for (int c : terms)
+            sum += row[c];
+        row.push_back(sum);
+    }
+    column = int(t.columns.size()) - 1;
+    return "";
+}
+} // namespace
+
+std::vector<ExpectResult> Evaluate(const Scene& s, const Table& table)
 {
     std::vector<ExpectResult> out;
+    Table t = table;
     for (const auto& e : s.expects)
     {
         ExpectResult r;
         r.spec = e;
-        const int c = t.Column(e.quantity);
+        int c = -1;
+        const std::string unknown = AddQuantity(t, e.quantity, c);
         const std::vector<std::size_t> rows = WindowRows(t, e.windowBy, e.windowLo, e.windowHi);
         if (c < 0)
         {
             std::string known;
-            for (const auto& n : t.columns)
+            for (const auto& n : table.columns)
                 known += (known.empty() ? "" : ", ") + n;
-            r.problem = "no timeseries column '" + e.quantity + "' (columns: " + known + ")";
+            r.problem = "no timeseries column '" + unknown + "' (columns: " + known + ")";
         }
         else if (rows.empty())
             r.problem = "no records inside the window";

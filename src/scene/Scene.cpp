@@ -323,6 +323,99 @@ void ReadWheel(const SceneReader& root, Scene& s)
     s.wheel = w;
 }
 
+void ReadBodies(const SceneReader& root, Scene& s)
+{
+    if (root.Has("ground"))
+    {
+        const SceneReader g = root.Map("ground");
+        GroundSpec gs;
+        gs.mesh = g.ExistingFile("mesh");
+        gs.position = g.Vector("position", "m", Vec3::Zero());
+        gs.friction = g.Number("friction", Range::NonNegative(), "");
+        g.Finish();
+        s.ground = gs;
+    }
+    std::set<std::string> names = {"world"};
+    if (root.Has("bodies"))
+        for (const SceneReader& r : root.MapList("bodies"))
+        {
+            BodySpec b;
+            b.name = r.String("name");
+            if (!names.insert(b.name).second) r.Error("name", "a body name not used before (nor 'world')");
+            if (r.Has("mesh")) b.mesh = r.ExistingFile("mesh");
+            if (r.Has("mass") == r.Has("density"))
+                r.Error("mass", "exactly one of 'mass' (kg) and 'density' (kg/m^3)");
+            b.mass = r.Number("mass", Range::Positive(), "kg", 0.0);
+            b.density = r.Number("density", Range::Positive(), "kg/m^3", 0.0);
+            if (r.Has("inertia"))
+            {
+                b.inertia = r.Vector("inertia", "kg m^2");
+                if (!(b.inertia.array() > 0).all())
+                    r.Error("inertia", "three positive principal moments (kg m^2)");
+            }
+            if ((b.density > 0 || !r.Has("inertia")) && b.mesh.empty())
+                r.Error("mesh",
+                        "a closed mesh (the mass properties come from it without 'mass' and 'inertia')");
+            b.position = r.Vector("position", "m");
+            b.orientation = ReadOrientation(r);
+            b.velocity = r.Vector("velocity", "m/s", Vec3::Zero());
+            b.angularVelocity = r.Vector("angular_velocity", "rad/s", Vec3::Zero());
+            if (r.Has("soil_material"))
+            {
+                b.soilMaterial = MaterialRef(r, "soil_material", s);
+                if (b.mesh.empty()) r.Error("mesh", "a mesh: the particles touch a body through its mesh");
+            }
+            if (r.Has("shape"))
+            {
+                const SceneReader sh = r.Map("shape");
+                b.shape = sh.Choice("type", {"none", "box", "sphere", "cylinder", "convex"});
+                if (b.shape == "box") b.halfExtents = sh.Vector("half_extents", "m");
+                if (b.shape == "sphere" || b.shape == "cylinder")
+                    b.radius = sh.Number("radius", Range::Positive(), "m");
+                if (b.shape == "cylinder") b.halfWidth = sh.Number("half_width", Range::Positive(), "m");
+                if (b.shape == "convex" && b.mesh.empty())
+                    sh.Error("type", "a body 'mesh' for a convex shape");
+                b.friction = sh.Number("friction", Range::NonNegative(), "", 0.8);
+                sh.Finish();
+            }
+            b.wheelRadius = r.Number("wheel_radius", Range::Positive(), "m", 0.0);
+            r.Finish();
+            s.bodies.push_back(b);
+        }
+    if (root.Has("joints"))
+        for (const SceneReader& r : root.MapList("joints"))
+        {
+            JointSpec j;
+            j.name = r.String("name");
+            j.type = r.Choice("type", {"revolute", "prismatic", "fixed"});
+            j.a = r.String("a");
+            j.b = r.String("b");
+            if (!names.count(j.a)) r.Error("a", "the name of a body under 'bodies', or 'world'");
+            if (!names.count(j.b) || j.b == "world") r.Error("b", "the name of a body under 'bodies'");
+            j.anchor = r.Vector("anchor", "m");
+            j.axis = r.Vector("axis", "unit vector", Vec3::UnitY());
+            if (j.axis.norm() < 1e-12) r.Error("axis", "a non-zero axis");
+            if (j.type == "prismatic")
+            {
+                j.stiffness = r.Number("stiffness", Range::NonNegative(), "N/m", 0.0);
+                j.damping = r.Number("damping", Range::NonNegative(), "N s/m", 0.0);
+            }
+            if (r.Has("driver"))
+            {
+                if (j.type != "revolute") r.Error("driver", "a revolute joint (drivers turn axles)");
+                const SceneReader d = r.Map("driver");
+                j.driver = d.String("name");
+                j.driverWhere = d.Node().Find("name")->Where();
+                if (d.Has("settings")) j.driverSettings = d.ScalarMap("settings");
+                d.Finish();
+            }
+            r.Finish();
+            s.joints.push_back(j);
+        }
+    if (!s.bodies.empty() && s.wheel)
+        root.Error("bodies", "either 'bodies' (a vehicle) or the 'wheel' rig, not both");
+}
+
 void ReadSolver(const SceneReader& root, Scene& s)
 {
     const SceneReader r = root.Map("solver");
@@ -441,6 +534,7 @@ Scene ReadScene(const SceneNode& tree, const std::string& file)
     if (!s.bed && root.Has("bin_release"))
         root.Error("bin_release", "a scene with a 'bed' (it opens a side of the bin)");
     if (root.Has("wheel")) ReadWheel(root, s);
+    ReadBodies(root, s);
     ReadSolver(root, s);
     ReadOutput(root, s);
     if (root.Has("expect")) ReadExpects(root, s);

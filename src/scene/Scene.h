@@ -91,6 +91,38 @@ struct WheelSpec
     std::vector<std::pair<std::string, std::string>> driverSettings;
 };
 
+/// A rigid ground for Bullet's contacts with shaped bodies (not seen by the particles).
+struct GroundSpec
+{
+    std::string mesh;             ///< file
+    Vec3 position = Vec3::Zero(); ///< m
+    Real friction = 0;
+};
+
+/// A rigid body of a vehicle scene.
+struct BodySpec
+{
+    std::string name, mesh;      ///< mesh: body frame about the COM (optional unless soil or convex)
+    Real mass = 0, density = 0;  ///< kg, or kg/m^3 with a mesh
+    Vec3 inertia = Vec3::Zero(); ///< principal moments, kg m^2 (zero: from the mesh)
+    Vec3 position = Vec3::Zero(), velocity = Vec3::Zero(), angularVelocity = Vec3::Zero();
+    Quat orientation = Quat::Identity();
+    std::string soilMaterial;   ///< coupled to the particles through its mesh when not empty
+    std::string shape = "none"; ///< Bullet contact shape: none, box, sphere, cylinder, convex
+    Vec3 halfExtents = Vec3::Zero();
+    Real radius = 0, halfWidth = 0, friction = 0.8;
+    Real wheelRadius = 0; ///< m: a wheel, for its slip column (0: not a wheel)
+};
+
+struct JointSpec
+{
+    std::string name, type, a, b; ///< a may be "world"
+    Vec3 anchor = Vec3::Zero(), axis = Vec3::UnitY();
+    Real stiffness = 0, damping = 0;
+    std::string driver, driverWhere;
+    std::vector<std::pair<std::string, std::string>> driverSettings;
+};
+
 struct SolverSpec
 {
     Real timeStep = 0;             ///< s (0: use rayleighFraction)
@@ -138,6 +170,9 @@ struct Scene
     std::vector<WallSpec> walls;
     std::optional<BedSpec> bed;
     std::optional<WheelSpec> wheel;
+    std::optional<GroundSpec> ground;
+    std::vector<BodySpec> bodies;
+    std::vector<JointSpec> joints;
     SolverSpec solver;
     OutputSpec output;
     std::vector<ExpectSpec> expects;

@@ -40,6 +40,8 @@ std::unique_ptr<ContactModel> MakeContactModel(const Scene& s)
             used.insert(w.material);
         if (s.bed) used.insert({s.bed->material, s.bed->wallMaterial});
         if (s.wheel) used.insert(s.wheel->material);
+        for (const auto& b : s.bodies)
+            if (!b.soilMaterial.empty()) used.insert(b.soilMaterial);
         name = "hertz_mindlin";
         for (const auto& p : s.pairs)
             if (p.props.surfaceEnergy > 0 && used.count(p.a) && used.count(p.b)) name = "hertz_mindlin_jkr";
@@ -121,6 +123,22 @@ void AddSceneParticles(const Scene& s, GranularWorld& w)
 void ValidatePlugins(const Scene& s)
 {
     MakeContactModel(s);
+    const JointDriverRegistry joints = MakeBuiltinJointDriverRegistry();
+    for (const auto& j : s.joints)
+        if (!j.driver.empty())
+        {
+            if (!joints.Has(j.driver))
+            {
+                std::string known;
+                for (const auto& n : joints.Names())
+                    known += (known.empty() ? "" : ", ") + n;
+                Fail(j.driverWhere, ": joints.", j.name, ".driver.name: unknown joint driver '", j.driver,
+                     "'; expected one of ", known);
+            }
+            std::map<std::string, std::string> values(j.driverSettings.begin(), j.driverSettings.end());
+            joints.Create(j.driver,
+                          PluginSettings(j.driverWhere + ": joint " + j.name + " driver settings", values));
+        }
     if (s.wheel)
     {
         std::map<std::string, std::string> values(s.wheel->driverSettings.begin(),

@@ -2,6 +2,7 @@
 
 #include "BuiltinDrivers.h"
 #include "core/Error.h"
+#include "coupling/MeshWall.h"
 #include "rigid/MeshImport.h"
 #include "rigid/MeshMass.h"
 #include "scene/BedFactory.h"
@@ -45,6 +46,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
             for (const char* q : {"fx", "fy", "fz"})
                 mColumns.push_back("wall_" + w.name + "_" + q);
 
+    if (!mScene.bodies.empty()) BuildBodies();
     if (mScene.wheel)
     {
         const WheelSpec& ws = *mScene.wheel;
@@ -84,6 +86,171 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
 
 Simulation::~Simulation() = default;
 
+void Simulation::BuildBodies()
+{
+    const Scene& sc = mScene;
+    mRigid = std::make_unique<RigidWorld>(sc.gravity);
+    if (sc.ground)
+    {
+        MeshTransform t;
+        t.translation = sc.ground->position;
+        mRigid->AddStaticMesh(LoadMesh(sc.ground->mesh, t), sc.ground->friction);
+    }
+    mBodyMeshes.resize(sc.bodies.size());
+    for (std::size_t k = 0; k < sc.bodies.size(); ++k)
+    {
+        const BodySpec& b = sc.bodies[k];
+        RigidBodyDesc d;
+        d.mass = b.mass;
+        d.inertia = b.inertia;
+        if (!b.mesh.empty()) mBodyMeshes[k] = LoadMesh(b.mesh);
+        if (b.density > 0 || b.inertia.isZero(0))
+        {
+            // Mass properties of the mesh's solid, scaled to the mass; the body frame must be its COM.
+            const MeshMass mm = ComputeMeshMass(mBodyMeshes[k], b.mesh);
+            Real reach = 0;
+            for (const Vec3& v : mBodyMeshes[k].vertices)
+                reach = std::max(reach, v.norm());
+            Require(mm.centerOfMass.norm() < 1e-3 * reach, b.mesh, ": body '", b.name,
+                    "': the mesh's centre of mass is ", mm.centerOfMass.norm(),
+                    " m from its origin; a body's mesh must be given about its centre of mass");
+            if (b.density > 0) d.mass = b.density * mm.volume;
+            if (b.inertia.isZero(0)) d.inertia = d.mass / mm.volume * mm.inertiaAtCom.diagonal();
+        }
+        d.position = b.position;
+        d.orientation = b.orientation;
+        d.velocity = b.velocity;
+        d.angularVelocity = b.angularVelocity;
+        using ST = CollisionShape::Type;
+        d.shape.friction = b.friction;
+        if (b.shape == "box") d.shape.type = ST::Box, d.shape.halfExtents = b.halfExtents;
+        if (b.shape == "sphere") d.shape.type = ST::Sphere, d.shape.radius = b.radius;
+        if (b.shape == "cylinder")
+            d.shape.type = ST::Cylinder, d.shape.radius = b.radius, d.shape.halfWidth = b.halfWidth;
+        if (b.shape == "convex") d.shape.type = ST::Convex, d.shape.mesh = mBodyMeshes[k];
+        mBodies.push_back(mRigid->AddBody(d));
+    }
+    auto handle = [&](const std::string& name) -> BodyHandle
+    {
+        for (std::size_t k = 0; k < sc.bodies.size(); ++k)
+            if (sc.bodies[k].name == name) return mBodies[k];
+        // "world": one static body shared by every joint that names it.
+        RigidBodyDesc w;
+        w.motion = BodyMotion::Static;
+        return mRigid->AddBody(w);
+    };
+    const JointDriverRegistry drivers = MakeBuiltinJointDriverRegistry();
+    BodyHandle world = 0;
+    bool haveWorld = false;
+    for (const JointSpec& j : sc.joints)
+    {
+        JointDesc d;
+        d.type = j.type == "revolute"    ? JointDesc::Type::Revolute
+                 : j.type == "prismatic" ? JointDesc::Type::Prismatic
+                                         : JointDesc::Type::Fixed;
+        if (j.a == "world" && !haveWorld)
+        {
+            world = handle("world");
+            haveWorld = true;
+        }
+        d.a = j.a == "world" ? world : handle(j.a);
+        d.b = handle(j.b);
+        d.anchor = j.anchor;
+        d.axis = j.axis;
+        d.stiffness = j.stiffness;
+        d.damping = j.damping;
+        mJoints.push_back(mRigid->AddJoint(d));
+        mJointA.push_back(d.a);
+        mJointB.push_back(d.b);
+        std::map<std::string, std::string> values(j.driverSettings.begin(), j.driverSettings.end());
+        mJointDrivers.push_back(
+            j.driver.empty() ? nullptr : drivers.Create(j.driver, PluginSettings(j.driverWhere, values)));
+    }
+    mCoupling = std::make_unique<BodyCoupling>(*mSoil, *mRigid);
+    mCoupled.assign(sc.bodies.size(), -1);
+    for (std::size_t k = 0; k < sc.bodies.size(); ++k)
+        if (!sc.bodies[k].soilMaterial.empty())
+            mCoupled[k] = int(mCoupling->Couple(mBodies[k], mBodyMeshes[k],
+                                                mSoil->Materials().Find(sc.bodies[k].soilMaterial)));
+
+    for (const BodySpec& b : sc.bodies)
+    {
+        for (const char* q : {"x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"})
+            mColumns.push_back("body_" + b.name + "_" + q);
+        if (!b.soilMaterial.empty())
+        {
+            for (const char* q :
+                 {"soil_fx", "soil_fy", "soil_fz", "soil_tx", "soil_ty", "soil_tz", "sinkage"})
+                mColumns.push_back("body_" + b.name + "_" + q);
+            if (b.wheelRadius > 0) mColumns.push_back("body_" + b.name + "_slip");
+        }
+    }
+    for (const JointSpec& j : sc.joints)
+        mColumns.push_back("joint_" + j.name + (j.type == "prismatic" ? "_translation" : "_torque"));
+    mColumns.push_back("soil_fz_total");
+}
+
+void Simulation::StepBodies()
+{
+    const Real t = mSoil->Time();
+    mCoupling->BeginStep();
+    mSoil->Step(1);
+    mCoupling->EndSoil();
+    // Drivers command the Bullet step that starts at t, like the wheel rig's.
+    for (std::size_t k = 0; k < mJoints.size(); ++k)
+        if (mJointDrivers[k])
+        {
+            const JointCommand c = mJointDrivers[k]->Command(t);
+            if (c.torqueMode)
+            {
+                const Vec3 axis = mRigid->JointAxis(mJoints[k]);
+                mRigid->AddExternalWrench(mJointB[k], Vec3::Zero(), c.torque * axis);
+                mRigid->AddExternalWrench(mJointA[k], Vec3::Zero(), -c.torque * axis);
+            }
+            else
+                mRigid->SetJointMotor(mJoints[k], c.speed, c.maxTorque);
+        }
+    mRigid->Step(mSoil->TimeStep());
+}
+
+void Simulation::SampleBodies(std::vector<Real>& row) const
+{
+    Real total = 0;
+    const Vec3 up = -mScene.gravity.normalized();
+    for (std::size_t k = 0; k < mBodies.size(); ++k)
+    {
+        const BodyHandle b = mBodies[k];
+        const Vec3 x = mRigid->Position(b), v = mRigid->Velocity(b), w = mRigid->AngularVelocity(b);
+        const Quat q = mRigid->Orientation(b);
+        row.insert(row.end(), {x.x(), x.y(), x.z(), q.w(), q.x(), q.y(), q.z(), v.x(), v.y(), v.z(), w.x(),
+                               w.y(), w.z()});
+        if (mCoupled[k] < 0) continue;
+        const std::size_t c = std::size_t(mCoupled[k]);
+        const Vec3 &f = mCoupling->Force(c), &tq = mCoupling->Torque(c);
+        total += f.z();
+        row.insert(row.end(),
+                   {f.x(), f.y(), f.z(), tq.x(), tq.y(), tq.z(), mSurface - mCoupling->LowestPoint(c)});
+        if (mScene.bodies[k].wheelRadius > 0)
+        {
+            // Slip from the wheel's own motion: 1 - v_forward / (omega r), forward = axle x up.
+            Real slip = 0;
+            for (std::size_t j = 0; j < mJoints.size(); ++j)
+                if (mJointB[j] == b && mScene.joints[j].type == "revolute")
+                {
+                    const Vec3 axis = mRigid->JointAxis(mJoints[j]);
+                    const Real omega = (w - mRigid->AngularVelocity(mJointA[j])).dot(axis);
+                    const Real forward = v.dot(axis.cross(up).normalized());
+                    slip = omega != 0 ? 1 - forward / (omega * mScene.bodies[k].wheelRadius) : 0.0;
+                }
+            row.push_back(slip);
+        }
+    }
+    for (std::size_t j = 0; j < mJoints.size(); ++j)
+        row.push_back(mScene.joints[j].type == "prismatic" ? mRigid->JointTranslation(mJoints[j])
+                                                           : mRigid->JointTorque(mJoints[j]));
+    row.push_back(total);
+}
+
 void Simulation::Step()
 {
     // Walls with an end time go at the start of the first step that begins at or after it.
@@ -101,6 +268,8 @@ void Simulation::Step()
     }
     if (mRig)
         mRig->Step();
+    else if (mCoupling)
+        StepBodies();
     else
         mSoil->Step(1);
 }
@@ -132,6 +301,7 @@ void Simulation::Sample(std::vector<Real>& row) const
                 f += mSoil->WallForce(id);
             row.insert(row.end(), {f.x(), f.y(), f.z()});
         }
+    if (mCoupling) SampleBodies(row);
     if (mRig)
     {
         const BodyHandle b = mRig->Wheel();
@@ -146,18 +316,39 @@ void Simulation::Sample(std::vector<Real>& row) const
     }
 }
 
-std::vector<Simulation::DrawnMesh> Simulation::Meshes() const
+std::vector<PlacedMesh> Simulation::Meshes() const
 {
-    std::vector<DrawnMesh> out;
-    if (mRig) out.push_back({"wheel", &mWheelMesh, mRig->WallIndex()});
+    std::vector<PlacedMesh> out;
+    GranularWorld& soil = const_cast<GranularWorld&>(*mSoil);
+    if (mRig)
+    {
+        const auto& m = dynamic_cast<const MeshWall&>(soil.GetWall(mRig->WallIndex()));
+        out.push_back({"wheel", &mWheelMesh, m.Position(), m.Orientation()});
+    }
     for (std::size_t k = 0; k < mScene.walls.size(); ++k)
         if (mScene.walls[k].type == "mesh")
         {
-            auto* m =
-                dynamic_cast<const MeshWall*>(&const_cast<GranularWorld&>(*mSoil).GetWall(mWallIds[k][0]));
-            if (m) out.push_back({mScene.walls[k].name, &m->BodyMesh(), mWallIds[k][0]});
+            const auto& m = dynamic_cast<const MeshWall&>(soil.GetWall(mWallIds[k][0]));
+            out.push_back({mScene.walls[k].name, &m.BodyMesh(), m.Position(), m.Orientation()});
         }
+    for (std::size_t k = 0; k < mBodies.size(); ++k)
+        if (!mBodyMeshes[k].triangles.empty())
+            out.push_back({mScene.bodies[k].name, &mBodyMeshes[k], mRigid->Position(mBodies[k]),
+                           mRigid->Orientation(mBodies[k])});
     return out;
+}
+
+std::vector<Real> Simulation::SaveCouplingState() const
+{
+    if (mRig) return mRig->SaveState();
+    if (mCoupling) return mCoupling->SaveState();
+    return {};
+}
+
+void Simulation::LoadCouplingState(const std::vector<Real>& s)
+{
+    if (mRig) mRig->LoadState(s);
+    if (mCoupling) mCoupling->LoadState(s);
 }
 
 } // namespace grit

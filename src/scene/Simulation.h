@@ -2,9 +2,12 @@
 // and, when the scene has a wheel, the Bullet rig coupled to it. Steps and samples the timeseries.
 #pragma once
 
+#include "coupling/BodyCoupling.h"
+#include "coupling/JointDriver.h"
 #include "coupling/WheelRig.h"
 #include "granular/World.h"
 #include "io/BedFile.h"
+#include "io/ResultFile.h"
 #include "rigid/RigidWorld.h"
 #include "scene/Scene.h"
 
@@ -42,18 +45,19 @@ public:
     /// Surface height of the bed (m), 0 without one.
     Real BedSurfaceHeight() const { return mSurface; }
     const SavedBed* Bed() const { return mBed.get(); }
-    /// Rigid meshes drawn with the particles: name, body-frame mesh, and the wall showing it.
-    struct DrawnMesh
-    {
-        std::string name;
-        const TriangleMesh* mesh;
-        std::size_t wall;
-    };
-    std::vector<DrawnMesh> Meshes() const;
+    /// Rigid meshes drawn with the particles, placed where they are now.
+    std::vector<PlacedMesh> Meshes() const;
+    /// State of the rig or of the body coupling and joint drivers, for checkpoints.
+    std::vector<Real> SaveCouplingState() const;
+    void LoadCouplingState(const std::vector<Real>& s);
     /// Rayleigh fraction the time step amounts to.
     Real RayleighFraction() const { return mSoil->TimeStep() / mRayleigh; }
 
 private:
+    void BuildBodies();
+    void StepBodies();
+    void SampleBodies(std::vector<Real>& row) const;
+
     Scene mScene;
     std::unique_ptr<GranularWorld> mSoil;
     std::unique_ptr<RigidWorld> mRigid;
@@ -63,6 +67,14 @@ private:
     std::vector<std::vector<std::size_t>> mWallIds;
     std::vector<std::size_t> mBinWalls; // x_lo, x_hi, y_lo, y_hi, floor
     std::vector<std::string> mColumns;
+    // Vehicle scenes: bodies, their meshes, joints and drivers, and the soil coupling.
+    std::unique_ptr<BodyCoupling> mCoupling;
+    std::vector<BodyHandle> mBodies;
+    std::vector<TriangleMesh> mBodyMeshes;
+    std::vector<int> mCoupled; // per body: coupling index or -1
+    std::vector<std::size_t> mJoints;
+    std::vector<std::unique_ptr<JointDriver>> mJointDrivers; // per joint (null: undriven)
+    std::vector<BodyHandle> mJointA, mJointB;
     Real mSurface = 0, mRayleigh = 0;
 };
 
