@@ -21,6 +21,7 @@ add_executable(grit_tests
   unit/rigid/TestRigidJoints.cpp
   unit/coupling/TestMeshWall.cpp
   unit/coupling/TestWheelRig.cpp
+  unit/coupling/TestMovingWall.cpp
   unit/scene/TestSceneErrors.cpp
   unit/scene/TestSceneRoundTrip.cpp
   unit/scene/TestBedFactory.cpp
@@ -40,7 +41,7 @@ target_compile_definitions(grit_tests PRIVATE GRIT_TEST_PLUGIN_PATH="$<TARGET_FI
 catch_discover_tests(grit_tests)
 
 # Scene-file tests: `grit test` runs each scene under tests/scenes and checks its expect block.
-file(GLOB GRIT_SCENE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.yaml)
+file(GLOB GRIT_SCENE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.yaml)
 foreach(scene ${GRIT_SCENE_TESTS})
   get_filename_component(name ${scene} NAME_WE)
   add_test(NAME scene.${name}

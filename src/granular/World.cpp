@@ -321,7 +321,13 @@ bool GranularWorld::NeedRebuild(Real worstDisplacement2) const
     if (mForceRebuild) return true;
     if (mSettings.rebuildEvery > 0 && mStepsSinceRebuild >= mSettings.rebuildEvery) return true;
     const Real half = 0.5 * mSkin;
-    return worstDisplacement2 > half * half;
+    if (worstDisplacement2 > half * half) return true; // two spheres closing by up to a skin
+    // A moving wall (a wheel) and a sphere closing on each other: the wall's largest surface motion
+    // since the rebuild plus the sphere's must stay within the skin, or a contact can be missed.
+    Real wall = 0;
+    for (const auto& w : mWalls)
+        wall = std::max(wall, w->Motion());
+    return wall > 0 && std::sqrt(worstDisplacement2) + wall > mSkin;
 }
 
 namespace

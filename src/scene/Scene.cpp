@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace grit
 {
@@ -277,8 +278,16 @@ void ReadBed(const SceneReader& root, Scene& s)
         run.Finish();
     }
     // What the bed is, not where it is stored: a saved bed moved or shared keeps matching.
+    // Gravity shapes the settled bed (a tilted one for slopes), so it is part of what the bed is.
     SceneNode section = r.Node();
     std::erase_if(section.map, [](const auto& kv) { return kv.first == "file"; });
+    SceneNode g;
+    g.kind = SceneNode::Kind::Scalar;
+    std::ostringstream gs;
+    gs.precision(17);
+    gs << s.gravity.x() << " " << s.gravity.y() << " " << s.gravity.z();
+    g.scalar = gs.str();
+    section.map.emplace_back("gravity", g);
     b.sectionText = EmitScene(section);
     s.bed = b;
 }

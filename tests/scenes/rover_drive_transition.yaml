@@ -1,0 +1,23 @@
+# The rover of scenes/vehicle/rover_patch.yaml drives at 3 rad/s from rigid ground onto the soil
+# patch: its front wheels reach the patch edge (x = 0) after about 1.2 s, its rear wheels after about
+# 2.9 s. Crossing from Bullet's ground contacts to the soil must not give a vertical soil force spike
+# above 3 x the weight (3 x 266.83 N = 800 N; checked as 400 +- 400 N); once all four wheels are on
+# the soil it carries the whole weight, and the rover keeps going forward with positive slip.
+grit: 1
+include: ../../scenes/vehicle/rover_patch.yaml
+variables:
+  bed_dir: beds
+solver:
+  end_time: 3.6
+output:
+  timeseries_every: 10
+  snapshot_every: 0
+  checkpoint_every: 0
+expect:
+  - {name: no spike at the transition, quantity: soil_fz_total, stat: max, value: 400, absolute_tolerance: 400}
+  # Front axle on the soil, rear on the ground: its static share 108.89 N (rover_rest_patch.yaml); the
+  # drive moves some load rearwards, hence 10 %.
+  - {name: soil carries the front axle, quantity: body_wheel_fl_soil_fz + body_wheel_fr_soil_fz, stat: mean, time: [1.9, 2.6], value: 108.89, tolerance: 0.1}
+  - {name: soil carries it all, quantity: soil_fz_total, stat: mean, time: [3.2, 3.6], value: 266.83, tolerance: 0.1}
+  - {name: forward progress on the patch, quantity: body_chassis_vx, stat: mean, time: [3.2, 3.6], value: 0.15, absolute_tolerance: 0.14}
+  - {name: positive slip on the patch, quantity: body_wheel_fl_slip, stat: mean, time: [3.2, 3.6], value: 0.5, absolute_tolerance: 0.49}
