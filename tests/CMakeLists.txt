@@ -22,6 +22,7 @@ add_executable(grit_tests
   unit/coupling/TestMeshWall.cpp
   unit/coupling/TestWheelRig.cpp
   unit/coupling/TestMovingWall.cpp
+  unit/coupling/TestJointDrivers.cpp
   unit/scene/TestSceneErrors.cpp
   unit/scene/TestSceneRoundTrip.cpp
   unit/scene/TestBedFactory.cpp

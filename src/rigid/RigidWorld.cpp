@@ -291,6 +291,9 @@ void RigidWorld::LoadState(const std::vector<Real>& state)
     {
         btRigidBody& body = *mImpl->bodies[b];
         body.setWorldTransform(GetTransform(in));
+        // The world-frame inverse inertia follows the orientation; Bullet refreshes it only when it
+        // integrates, so a restored body needs it refreshed here.
+        body.updateInertiaTensor();
         body.setInterpolationWorldTransform(GetTransform(in));
         mImpl->states[b]->setWorldTransform(GetTransform(in));
         body.setLinearVelocity(GetVector(in));

@@ -548,8 +548,8 @@ Scene ReadScene(const SceneNode& tree, const std::string& file)
     ReadOutput(root, s);
     if (root.Has("expect")) ReadExpects(root, s);
     root.Finish();
-    if (s.particles.empty() && !s.bed)
-        root.Error("particles", "'particles' or a 'bed' (a scene needs particles)");
+    if (s.particles.empty() && !s.bed && s.bodies.empty())
+        root.Error("particles", "'particles', a 'bed' or 'bodies' (a scene needs something to move)");
     s.resolvedText = EmitScene(tree);
     return s;
 }

@@ -30,7 +30,8 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
             mBinWalls.push_back(mSoil->AddWall(std::move(w)));
         mSurface = mBed->surface;
     }
-    mRayleigh = mSoil->RayleighTimeStep();
+    // A scene of rigid bodies alone has no Rayleigh step (and must give time_step).
+    mRayleigh = mSoil->Particles().SphereCount() > 0 ? mSoil->RayleighTimeStep() : 0.0;
     if (mScene.solver.timeStep > 0)
         mSoil->SetTimeStep(mScene.solver.timeStep);
     else

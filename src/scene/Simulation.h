@@ -51,7 +51,7 @@ public:
     std::vector<Real> SaveCouplingState() const;
     void LoadCouplingState(const std::vector<Real>& s);
     /// Rayleigh fraction the time step amounts to.
-    Real RayleighFraction() const { return mSoil->TimeStep() / mRayleigh; }
+    Real RayleighFraction() const { return mRayleigh > 0 ? mSoil->TimeStep() / mRayleigh : 0.0; }
 
 private:
     void BuildBodies();

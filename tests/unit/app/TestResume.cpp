@@ -154,3 +154,61 @@ TEST_CASE("A run can end by wheel travel instead of time", "[app]")
     // It stopped at the first step past the target: the step before was short of it.
     CHECK(last[x] - 2.07e-5 * 2.0 * 0.26745 * 2 < -0.045);
 }
+
+TEST_CASE("A vehicle run stopped at a checkpoint and resumed equals the uninterrupted run bitwise",
+          "[app][checkpoint][vehicle]")
+{
+    const auto dir = ScratchDir("resume-vehicle");
+    RunOptions whole;
+    whole.scene = GRIT_SOURCE_DIR "/tests/scenes/rover_rest_patch.yaml";
+    whole.overrides = {"variables.bed_dir=" + (dir / "beds").string(), "solver.end_time=0.2", "expect=[]",
+                       "variables.wheel_speed=2.0"};
+    whole.outDir = (dir / "whole").string();
+    whole.progress = false;
+    const RunOutcome a = RunScene(whole);
+    REQUIRE(a.exitCode == 0);
+    RunOptions first = whole;
+    first.outDir = (dir / "split").string();
+    first.interruptAfter = 1234;
+    const RunOutcome b1 = RunScene(first);
+    REQUIRE(b1.interrupted);
+    RunOptions second = whole;
+    second.resume = b1.checkpointPath;
+    const RunOutcome b2 = RunScene(second);
+    REQUIRE(b2.exitCode == 0);
+    CHECK(b2.stateHash == a.stateHash);
+    const int fz = a.table.Column("soil_fz_total");
+    REQUIRE(fz >= 0);
+    CHECK(a.table.rows.back()[fz] > 0); // the wheels reached the soil before the end
+    CHECK(b2.table.rows == a.table.rows);
+}
+
+TEST_CASE("A vehicle driving on Bullet ground contacts resumes close to, not bitwise with, the whole run",
+          "[app][checkpoint][vehicle]")
+{
+    const auto dir = ScratchDir("resume-ground");
+    RunOptions whole;
+    whole.scene = GRIT_SOURCE_DIR "/tests/data/rover_ground.yaml";
+    whole.outDir = (dir / "whole").string();
+    whole.progress = false;
+    const RunOutcome a = RunScene(whole);
+    REQUIRE(a.exitCode == 0);
+    const int vx = a.table.Column("body_chassis_vx");
+    CHECK(a.table.rows.back()[vx] > 0.1); // it drives on the ground
+    RunOptions first = whole;
+    first.outDir = (dir / "split").string();
+    first.interruptAfter = 2345;
+    const RunOutcome b1 = RunScene(first);
+    REQUIRE(b1.interrupted);
+    RunOptions second = whole;
+    second.resume = b1.checkpointPath;
+    const RunOutcome b2 = RunScene(second);
+    REQUIRE(b2.exitCode == 0);
+    // Bullet's contact caches (manifold points and their warm-start impulses) are not in a
+    // checkpoint, so a resumed run rebuilds them: it departs from the whole run at Bullet's single
+    // precision. Known limitation (docs/scenes.md); the soil side and contact-free bodies are exact.
+    REQUIRE(b2.table.rows.size() == a.table.rows.size());
+    const int x = a.table.Column("body_chassis_x");
+    CHECK(std::abs(b2.table.rows.back()[x] - a.table.rows.back()[x]) < 1e-4);
+    CHECK(std::abs(b2.table.rows.back()[vx] - a.table.rows.back()[vx]) < 0.01);
+}
