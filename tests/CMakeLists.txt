@@ -31,7 +31,8 @@ add_executable(grit_tests
 )
 target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_tests PRIVATE grit_app grit_plugins grit_driver_plugins grit_rigid grit_coupling Catch2::Catch2)
-target_compile_definitions(grit_tests PRIVATE GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(grit_tests PRIVATE GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GRIT_TEST_BED_DIR="${CMAKE_CURRENT_BINARY_DIR}/scene-tests/beds")
 # The test plugin resolves grit's symbols from the test executable, which exports them.
 add_library(grit_test_plugin MODULE plugins/LinearSpringPlugin.cpp)
 target_link_libraries(grit_test_plugin PRIVATE Eigen3::Eigen)

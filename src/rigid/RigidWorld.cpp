@@ -53,6 +53,18 @@ struct RigidWorld::Impl
         Require(b < bodies.size(), "rigid world: unknown body handle ", b);
         return *bodies[b];
     }
+    // Adds a joint to the world with feedback on (its reaction is read after each step).
+    std::size_t Add(std::unique_ptr<btGeneric6DofSpring2Constraint> j, JointDesc::Type type)
+    {
+        auto fbk = std::make_unique<btJointFeedback>();
+        j->setJointFeedback(fbk.get());
+        j->enableFeedback(true);
+        world.addConstraint(j.get(), true);
+        joints.push_back(std::move(j));
+        feedback.push_back(std::move(fbk));
+        jointTypes.push_back(type);
+        return joints.size() - 1;
+    }
     const btRigidBody& Body(BodyHandle b) const
     {
         Require(b < bodies.size(), "rigid world: unknown body handle ", b);
@@ -380,14 +392,7 @@ std::size_t RigidWorld::AddJoint(const JointDesc& d)
             j->setEquilibriumPoint(1, 0);
         }
     }
-    auto fbk = std::make_unique<btJointFeedback>();
-    j->setJointFeedback(fbk.get());
-    j->enableFeedback(true);
-    mImpl->world.addConstraint(j.get(), true);
-    mImpl->joints.push_back(std::move(j));
-    mImpl->feedback.push_back(std::move(fbk));
-    mImpl->jointTypes.push_back(d.type);
-    return mImpl->joints.size() - 1;
+    return mImpl->Add(std::move(j), d.type);
 }
 
 void RigidWorld::SetJointMotor(std::size_t joint, Real speed, Real maxTorque)
@@ -464,14 +469,7 @@ std::size_t RigidWorld::AddWheelJoint(BodyHandle carriage, BodyHandle wheel, Rea
     // Bullet's 6dof2 motor turns B relative to A the opposite way to the right-hand rule about +y.
     j->setTargetVelocity(4, btScalar(-omega));
     j->setMaxMotorForce(4, btScalar(maxTorque));
-    auto fbk = std::make_unique<btJointFeedback>();
-    j->setJointFeedback(fbk.get());
-    j->enableFeedback(true);
-    mImpl->world.addConstraint(j.get(), true);
-    mImpl->joints.push_back(std::move(j));
-    mImpl->feedback.push_back(std::move(fbk));
-    mImpl->jointTypes.push_back(JointDesc::Type::Revolute);
-    return mImpl->joints.size() - 1;
+    return mImpl->Add(std::move(j), JointDesc::Type::Revolute);
 }
 
 void RigidWorld::SetWheelSpeed(std::size_t joint, Real omega)

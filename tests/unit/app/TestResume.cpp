@@ -53,6 +53,22 @@ output:
 )");
 }
 
+// Runs `whole` into dir/split, stopped as by a signal after `at` steps, then resumes it to the end.
+RunOutcome StoppedAndResumed(const RunOptions& whole, const std::filesystem::path& dir, std::uint64_t at)
+{
+    RunOptions first = whole;
+    first.outDir = (dir / "split").string();
+    first.interruptAfter = at;
+    const RunOutcome stopped = RunScene(first);
+    REQUIRE(stopped.interrupted);
+    REQUIRE(stopped.steps == at);
+    RunOptions second = whole;
+    second.resume = stopped.checkpointPath;
+    const RunOutcome resumed = RunScene(second);
+    REQUIRE(resumed.exitCode == 0);
+    return resumed;
+}
+
 Table ReadTable(const std::string& path, const std::vector<std::string>& columns)
 {
     h5::File f(path, h5::Mode::ReadOnly);
@@ -161,21 +177,14 @@ TEST_CASE("A vehicle run stopped at a checkpoint and resumed equals the uninterr
     const auto dir = ScratchDir("resume-vehicle");
     RunOptions whole;
     whole.scene = GRIT_SOURCE_DIR "/tests/scenes/rover_rest_patch.yaml";
-    whole.overrides = {"variables.bed_dir=" + (dir / "beds").string(), "solver.end_time=0.2", "expect=[]",
-                       "variables.wheel_speed=2.0"};
+    // The bed the rover_rest_patch scene test builds (the same bed section: built once, shared).
+    whole.overrides = {std::string("variables.bed_dir=") + GRIT_TEST_BED_DIR, "solver.end_time=0.2",
+                       "expect=[]", "variables.wheel_speed=2.0"};
     whole.outDir = (dir / "whole").string();
     whole.progress = false;
     const RunOutcome a = RunScene(whole);
     REQUIRE(a.exitCode == 0);
-    RunOptions first = whole;
-    first.outDir = (dir / "split").string();
-    first.interruptAfter = 1234;
-    const RunOutcome b1 = RunScene(first);
-    REQUIRE(b1.interrupted);
-    RunOptions second = whole;
-    second.resume = b1.checkpointPath;
-    const RunOutcome b2 = RunScene(second);
-    REQUIRE(b2.exitCode == 0);
+    const RunOutcome b2 = StoppedAndResumed(whole, dir, 1234);
     CHECK(b2.stateHash == a.stateHash);
     const int fz = a.table.Column("soil_fz_total");
     REQUIRE(fz >= 0);
@@ -195,15 +204,7 @@ TEST_CASE("A vehicle driving on Bullet ground contacts resumes close to, not bit
     REQUIRE(a.exitCode == 0);
     const int vx = a.table.Column("body_chassis_vx");
     CHECK(a.table.rows.back()[vx] > 0.1); // it drives on the ground
-    RunOptions first = whole;
-    first.outDir = (dir / "split").string();
-    first.interruptAfter = 2345;
-    const RunOutcome b1 = RunScene(first);
-    REQUIRE(b1.interrupted);
-    RunOptions second = whole;
-    second.resume = b1.checkpointPath;
-    const RunOutcome b2 = RunScene(second);
-    REQUIRE(b2.exitCode == 0);
+    const RunOutcome b2 = StoppedAndResumed(whole, dir, 2345);
     // Bullet's contact caches (manifold points and their warm-start impulses) are not in a
     // checkpoint, so a resumed run rebuilds them: it departs from the whole run at Bullet's single
     // precision. Known limitation (docs/scenes.md); the soil side and contact-free bodies are exact.
