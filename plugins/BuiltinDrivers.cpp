@@ -8,29 +8,15 @@ namespace grit
 
 namespace
 {
-struct BuiltinDriver
-{
-    const char* name;
-    const char* description;
-    std::unique_ptr<WheelDriver> (*make)(const PluginSettings&);
-};
-
 // The checked-in table of built-in drivers.
-const BuiltinDriver kBuiltinDrivers[] = {
+const BuiltinEntry<WheelDriver> kBuiltinDrivers[] = {
     {"constant_slip", "constant omega, carriage at omega r (1 - i) (Eq. 14), free or prescribed sinkage",
      [](const PluginSettings& s) -> std::unique_ptr<WheelDriver>
      { return std::make_unique<ConstantSlipDriver>(ConstantSlipSettings::Parse(s)); }},
 };
 
-struct BuiltinJointDriver
-{
-    const char* name;
-    const char* description;
-    std::unique_ptr<JointDriver> (*make)(const PluginSettings&);
-};
-
 // The checked-in table of built-in joint drivers (vehicles).
-const BuiltinJointDriver kBuiltinJointDrivers[] = {
+const BuiltinEntry<JointDriver> kBuiltinJointDrivers[] = {
     {"constant_speed", "velocity motor at a constant speed (optionally ramped)",
      [](const PluginSettings& s) -> std::unique_ptr<JointDriver>
      { return std::make_unique<ConstantSpeedDriver>(s); }},
@@ -45,8 +31,7 @@ const BuiltinJointDriver kBuiltinJointDrivers[] = {
 
 void RegisterBuiltinJointDrivers(JointDriverRegistry& registry)
 {
-    for (const auto& d : kBuiltinJointDrivers)
-        registry.Register(d.name, d.description, d.make);
+    RegisterTable(registry, kBuiltinJointDrivers);
 }
 
 JointDriverRegistry MakeBuiltinJointDriverRegistry()
@@ -58,8 +43,7 @@ JointDriverRegistry MakeBuiltinJointDriverRegistry()
 
 void RegisterBuiltinDrivers(DriverRegistry& registry)
 {
-    for (const auto& d : kBuiltinDrivers)
-        registry.Register(d.name, d.description, d.make);
+    RegisterTable(registry, kBuiltinDrivers);
 }
 
 DriverRegistry MakeBuiltinDriverRegistry()

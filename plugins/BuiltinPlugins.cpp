@@ -8,15 +8,8 @@ namespace grit
 
 namespace
 {
-struct BuiltinContactModel
-{
-    const char* name;
-    const char* description;
-    std::unique_ptr<ContactModel> (*make)(const PluginSettings&);
-};
-
 // The checked-in table of built-in contact models.
-const BuiltinContactModel kBuiltinContactModels[] = {
+const BuiltinEntry<ContactModel> kBuiltinContactModels[] = {
     {"hertz_mindlin", "Hertz-Mindlin (no slip), viscoelastic damping, standard rolling friction (Eqs. 1-11)",
      [](const PluginSettings& s) -> std::unique_ptr<ContactModel>
      { return std::make_unique<HertzMindlinModel>(HertzMindlinSettings::Parse(s)); }},
@@ -28,8 +21,7 @@ const BuiltinContactModel kBuiltinContactModels[] = {
 
 void RegisterBuiltinPlugins(ContactModelRegistry& registry)
 {
-    for (const auto& m : kBuiltinContactModels)
-        registry.Register(m.name, m.description, m.make);
+    RegisterTable(registry, kBuiltinContactModels);
 }
 
 ContactModelRegistry MakeBuiltinRegistry()

@@ -60,4 +60,20 @@ private:
     std::vector<Entry> mEntries;
 };
 
+/// One row of a checked-in table of built-in plugins (plugins/Builtin*.cpp).
+template <typename Product> struct BuiltinEntry
+{
+    const char* name;
+    const char* description;
+    std::unique_ptr<Product> (*make)(const PluginSettings&);
+};
+
+/// Registers every row of a built-in table, in order.
+template <typename Product, std::size_t N>
+void RegisterTable(NamedRegistry<Product>& registry, const BuiltinEntry<Product> (&table)[N])
+{
+    for (const auto& e : table)
+        registry.Register(e.name, e.description, e.make);
+}
+
 } // namespace grit
