@@ -45,6 +45,7 @@ public:
     /// Adds a wall; returns its index.
     std::size_t AddWall(std::unique_ptr<Wall> wall);
     Wall& GetWall(std::size_t k) { return *mWalls.at(k); }
+    const Wall& GetWall(std::size_t k) const { return *mWalls.at(k); }
     /// Takes wall k away (a gate opened, a box lifted): it touches nothing from the next step on.
     void RemoveWall(std::size_t k);
     void SetContactModel(std::unique_ptr<ContactModel> model);

@@ -9,6 +9,7 @@
 #include "scene/SceneBuild.h"
 
 #include <map>
+#include <optional>
 
 namespace grit
 {
@@ -131,30 +132,28 @@ void Simulation::BuildBodies()
         if (b.shape == "convex") d.shape.type = ST::Convex, d.shape.mesh = mBodyMeshes[k];
         mBodies.push_back(mRigid->AddBody(d));
     }
+    // Body names were checked when the scene was read.
     auto handle = [&](const std::string& name) -> BodyHandle
     {
         for (std::size_t k = 0; k < sc.bodies.size(); ++k)
             if (sc.bodies[k].name == name) return mBodies[k];
-        // "world": one static body shared by every joint that names it.
-        RigidBodyDesc w;
-        w.motion = BodyMotion::Static;
-        return mRigid->AddBody(w);
+        Fail(sc.file, ": joints: no body '", name, "'");
     };
     const JointDriverRegistry drivers = MakeBuiltinJointDriverRegistry();
-    BodyHandle world = 0;
-    bool haveWorld = false;
+    std::optional<BodyHandle> world; // one static body shared by every joint that names "world"
     for (const JointSpec& j : sc.joints)
     {
         JointDesc d;
         d.type = j.type == "revolute"    ? JointDesc::Type::Revolute
                  : j.type == "prismatic" ? JointDesc::Type::Prismatic
                                          : JointDesc::Type::Fixed;
-        if (j.a == "world" && !haveWorld)
+        if (j.a == "world" && !world)
         {
-            world = handle("world");
-            haveWorld = true;
+            RigidBodyDesc w;
+            w.motion = BodyMotion::Static;
+            world = mRigid->AddBody(w);
         }
-        d.a = j.a == "world" ? world : handle(j.a);
+        d.a = j.a == "world" ? *world : handle(j.a);
         d.b = handle(j.b);
         d.anchor = j.anchor;
         d.axis = j.axis;
@@ -320,7 +319,7 @@ void Simulation::Sample(std::vector<Real>& row) const
 std::vector<PlacedMesh> Simulation::Meshes() const
 {
     std::vector<PlacedMesh> out;
-    GranularWorld& soil = const_cast<GranularWorld&>(*mSoil);
+    const GranularWorld& soil = *mSoil;
     if (mRig)
     {
         const auto& m = dynamic_cast<const MeshWall&>(soil.GetWall(mRig->WallIndex()));
