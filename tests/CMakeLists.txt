@@ -28,6 +28,7 @@ add_executable(grit_tests
   unit/scene/TestBedFactory.cpp
   unit/scene/TestSceneWheel.cpp
   unit/app/TestResume.cpp
+  unit/plugins/TestContactGolden.cpp
 )
 target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_tests PRIVATE grit_app grit_plugins grit_driver_plugins grit_rigid grit_coupling Catch2::Catch2)

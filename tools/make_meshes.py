@@ -129,6 +129,12 @@ def main():
     write_obj(os.path.join(a.out, "soil_box.obj"), vs, fs, "soil box 3.015 x 0.48 x 0.605 m, open top, inward normals")
     vs, fs = cylinder(0.1, 0.08, 64)
     write_obj(os.path.join(a.out, "rover_wheel.obj"), vs, fs, "rover wheel D = 0.2 m, W = 0.08 m, 64 segments")
+    # The rover's grousered wheel: rim r = 0.1 m, 12 lugs 15 mm high and 8 mm thick, 0.12 m wide
+    # (lugs as tall as a soil grain's radius-and-a-half, so they engage the 10 mm grains).
+    n = 12 * 16
+    vs, fs = cylinder(0.1, 0.12, n, grousered_profile(0.1, n, 12, 0.015, 0.008))
+    write_obj(os.path.join(a.out, "rover_wheel_grousered.obj"), vs, fs,
+              f"grousered rover wheel rim D = 0.2 m, W = 0.12 m, 12 lugs 15 mm x 8 mm, {n} rim vertices")
     vs, fs = ground_with_pit(6.0, 2.0, 0.0, 1.2, -0.4, 0.4, 0.12)
     write_obj(os.path.join(a.out, "ground_pit.obj"), vs, fs,
               "ground 6 x 2 m at z = 0 with a pit x 0 ... 1.2 m, y -0.4 ... 0.4 m, 0.12 m deep")

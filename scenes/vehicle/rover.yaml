@@ -5,16 +5,21 @@
 # the scenes beside it, which give the ground, the soil patch, the drivers and the solver; they set
 # variables.x0 and variables.z0 (the chassis' start) and variables.wheel_speed (rad/s).
 grit: 1
+variables:
+  wheel_mesh: ../../meshes/rover_wheel.obj   # what the soil touches
+  wheel_shape_radius: 0.1                    # m: Bullet cylinder that touches the rigid ground
+  wheel_half_width: 0.04                     # m
+  wheel_radius: 0.1                          # m: radius of the slip (v = omega r (1 - slip)) and sinkage
 bodies:
   - {name: chassis, mass: 20, inertia: [0.3, 1.0, 1.2], position: ["${x0}", 0, "${z0}"]}
   - {name: upright_fl, mass: 0.3, inertia: [1.0e-3, 1.0e-3, 1.0e-3], position: ["${x_front}", 0.25, "${z0}"]}
   - {name: upright_fr, mass: 0.3, inertia: [1.0e-3, 1.0e-3, 1.0e-3], position: ["${x_front}", -0.25, "${z0}"]}
   - {name: upright_rl, mass: 0.3, inertia: [1.0e-3, 1.0e-3, 1.0e-3], position: ["${x_rear}", 0.25, "${z0}"]}
   - {name: upright_rr, mass: 0.3, inertia: [1.0e-3, 1.0e-3, 1.0e-3], position: ["${x_rear}", -0.25, "${z0}"]}
-  - {name: wheel_fl, mesh: ../../meshes/rover_wheel.obj, mass: 1.5, position: ["${x_front}", 0.25, "${z0}"], soil_material: "${wheel_material}", wheel_radius: 0.1, shape: {type: cylinder, radius: 0.1, half_width: 0.04, friction: 0.8}}
-  - {name: wheel_fr, mesh: ../../meshes/rover_wheel.obj, mass: 1.5, position: ["${x_front}", -0.25, "${z0}"], soil_material: "${wheel_material}", wheel_radius: 0.1, shape: {type: cylinder, radius: 0.1, half_width: 0.04, friction: 0.8}}
-  - {name: wheel_rl, mesh: ../../meshes/rover_wheel.obj, mass: 1.5, position: ["${x_rear}", 0.25, "${z0}"], soil_material: "${wheel_material}", wheel_radius: 0.1, shape: {type: cylinder, radius: 0.1, half_width: 0.04, friction: 0.8}}
-  - {name: wheel_rr, mesh: ../../meshes/rover_wheel.obj, mass: 1.5, position: ["${x_rear}", -0.25, "${z0}"], soil_material: "${wheel_material}", wheel_radius: 0.1, shape: {type: cylinder, radius: 0.1, half_width: 0.04, friction: 0.8}}
+  - {name: wheel_fl, mesh: "${wheel_mesh}", mass: 1.5, position: ["${x_front}", 0.25, "${z0}"], soil_material: "${wheel_material}", wheel_radius: "${wheel_radius}", shape: {type: cylinder, radius: "${wheel_shape_radius}", half_width: "${wheel_half_width}", friction: 0.8}}
+  - {name: wheel_fr, mesh: "${wheel_mesh}", mass: 1.5, position: ["${x_front}", -0.25, "${z0}"], soil_material: "${wheel_material}", wheel_radius: "${wheel_radius}", shape: {type: cylinder, radius: "${wheel_shape_radius}", half_width: "${wheel_half_width}", friction: 0.8}}
+  - {name: wheel_rl, mesh: "${wheel_mesh}", mass: 1.5, position: ["${x_rear}", 0.25, "${z0}"], soil_material: "${wheel_material}", wheel_radius: "${wheel_radius}", shape: {type: cylinder, radius: "${wheel_shape_radius}", half_width: "${wheel_half_width}", friction: 0.8}}
+  - {name: wheel_rr, mesh: "${wheel_mesh}", mass: 1.5, position: ["${x_rear}", -0.25, "${z0}"], soil_material: "${wheel_material}", wheel_radius: "${wheel_radius}", shape: {type: cylinder, radius: "${wheel_shape_radius}", half_width: "${wheel_half_width}", friction: 0.8}}
 joints:
   - {name: susp_fl, type: prismatic, a: chassis, b: upright_fl, anchor: ["${x_front}", 0.25, "${z0}"], axis: [0, 0, 1], stiffness: 2000, damping: 100}
   - {name: susp_fr, type: prismatic, a: chassis, b: upright_fr, anchor: ["${x_front}", -0.25, "${z0}"], axis: [0, 0, 1], stiffness: 2000, damping: 100}

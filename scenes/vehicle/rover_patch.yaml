@@ -11,7 +11,11 @@ variables:
   x0: -0.6                  # m: chassis start (front wheels at -0.35, rear at -0.75)
   x_front: -0.35
   x_rear: -0.75
-  z0: 0.1025                # m: wheel centres 2.5 mm above the ground
+  z0: 0.1175                # m: wheel centres 2.5 mm above the ground (lug tips at 0.115 m)
+  wheel_mesh: ../../meshes/rover_wheel_grousered.obj
+  wheel_shape_radius: 0.115 # m: the lug tips roll on the rigid ground
+  wheel_half_width: 0.06
+  wheel_radius: 0.115       # m: slip and sinkage from the lug tips (no slip on rigid ground)
   wheel_speed: 3.0          # rad/s: 0.3 m/s without slip
   wheel_material: gemm1311_geometry
 templates:
