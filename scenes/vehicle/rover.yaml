@@ -3,7 +3,8 @@
 # x = +0.25 m (front) and -0.15 m (rear) of the chassis' centre of mass, track 0.5 m. The wheels touch
 # the rigid ground through Bullet (cylinder shapes) and the soil through their meshes. Included by
 # the scenes beside it, which give the ground, the soil patch, the drivers and the solver; they set
-# variables.x0 and variables.z0 (the chassis' start) and variables.wheel_speed (rad/s).
+# variables.x0 and variables.z0 (the chassis' start) and variables.wheel_speed (rad/s), and may swap
+# the wheel (variables below; rover_patch.yaml uses the grousered one).
 grit: 1
 variables:
   wheel_mesh: ../../meshes/rover_wheel.obj   # what the soil touches

@@ -2,8 +2,11 @@
 # across a 1.2 m patch of GEMM sand set in a pit (meshes/ground_pit.obj: the pit spans x = 0 ... 1.2 m,
 # y = -0.4 ... 0.4 m, 0.12 m deep) and out onto the ground again. On the ground the wheels roll on
 # Bullet contacts; over the patch only the soil carries them (the pit's floor is below the soil).
+# The wheels are grousered (meshes/rover_wheel_grousered.obj: rim r = 0.1 m, 12 lugs 15 mm high,
+# 0.12 m wide); with the smooth 0.08 m wheels of rover.yaml the rover bogs down on this soil (slip
+# about 0.8). Slip and sinkage use the lug tips' radius, 0.115 m.
 #   grit run scenes/vehicle/rover_patch.yaml -o out/rover && tools/plot_vehicle.py out/rover/result.h5
-# The slope variant is rover_patch_slope.yaml. About 5 minutes on 2 cores (bed included).
+# The slope variant is rover_patch_slope.yaml. About 3.5 minutes on 2 cores (plus 1 for the bed).
 grit: 1
 include: [../materials/gemm.yaml, rover.yaml]
 variables:

@@ -192,6 +192,15 @@ void Substitute(SceneNode& n, const SceneNode& vars)
                     "}' names no scalar in the top-level 'variables' map");
             out += n.scalar.substr(pos, a - pos) + v->scalar;
             pos = b + 1;
+            // A value that is one whole ${name} is the variable's value: it takes the place where
+            // the variable was written, so a relative path resolves from that file and an error
+            // points at the number the user typed.
+            if (a == 0 && pos == n.scalar.size())
+            {
+                n.file = v->file;
+                n.line = v->line;
+                n.column = v->column;
+            }
         }
         if (pos > 0) n.scalar = out + n.scalar.substr(pos);
     }

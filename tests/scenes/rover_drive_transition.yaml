@@ -22,5 +22,6 @@ expect:
   # drive moves some load rearwards, hence 10 %.
   - {name: soil carries the front axle, quantity: body_wheel_fl_soil_fz + body_wheel_fr_soil_fz, stat: mean, time: [0.9, 1.5], value: 108.89, tolerance: 0.1}
   - {name: soil carries it all, quantity: soil_fz_total, stat: mean, time: [2.3, 2.7], value: 266.83, tolerance: 0.1}
-  - {name: forward progress on the patch, quantity: body_chassis_vx, stat: mean, time: [2.3, 2.7], value: 0.15, absolute_tolerance: 0.14}
+  # Forward speed between 0.05 m/s and the no-slip 0.345 m/s (3 rad/s on the 0.115 m lug tips).
+  - {name: forward progress on the patch, quantity: body_chassis_vx, stat: mean, time: [2.3, 2.7], value: 0.2, absolute_tolerance: 0.145}
   - {name: positive slip on the patch, quantity: body_wheel_fl_slip, stat: mean, time: [2.3, 2.7], value: 0.5, absolute_tolerance: 0.49}

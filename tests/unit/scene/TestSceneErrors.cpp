@@ -131,6 +131,12 @@ TEST_CASE("Scene errors name file, line, column, key path and the expected form"
         Names(ErrorOf(Variant("material: sand, position", "material: \"${mat}\", position")), "13:32",
               "${mat}", "variables");
     }
+    SECTION("a bad value held in a variable is reported where the variable was set")
+    {
+        // Line 22 is the variables entry appended below; the value is used on line 18.
+        Names(ErrorOf(Variant("end_time: 0.02\n", "end_time: \"${t}\"\n") + "variables:\n  t: -1\n"), "22:6",
+              "solver.end_time", "expected a number > 0 (s), got '-1'");
+    }
     SECTION("an override of a misspelt key is an unknown key")
     {
         const std::string msg = ErrorOf(kMinimalScene, {"solver.end_tim=1"});
