@@ -46,7 +46,8 @@ void ContactList::Rebuild(std::vector<std::uint64_t>& newKeys)
     touching.swap(newTouching);
     geometry.swap(newGeometry);
     present.swap(newPresent);
-    result.assign(n, Result());
+    // Sphere pairs keep their results in the world (PairForces); wall contacts keep them here.
+    result.assign(wall ? n : 0, Result());
     point.assign(wall ? n : 0, Vec3::Zero());
 }
 

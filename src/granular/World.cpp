@@ -19,6 +19,15 @@ constexpr std::size_t kChunk = 256;  // contacts per model call
 constexpr Real kFar = -1e300;        // overlap reported for pairs far out of range
 constexpr int kMaxHistory = 8;       // history Reals per contact a model may keep
 constexpr std::size_t kPrefetch = 8; // how far ahead scattered records are prefetched
+
+// Asks for every 64-byte cache line a record of type T spans (records need not be line-aligned).
+template <class T> inline void PrefetchRecord(const T* p)
+{
+    const char* c = reinterpret_cast<const char*>(p);
+    for (std::size_t off = 0; off < sizeof(T); off += 64)
+        __builtin_prefetch(c + off);
+    __builtin_prefetch(c + sizeof(T) - 1); // the last line of a record that starts mid-line
+}
 } // namespace
 
 GranularWorld::GranularWorld(const WorldSettings& settings) : mSettings(settings)
@@ -239,6 +248,17 @@ void GranularWorld::BuildIndex()
         for (std::size_t k = 0; k < mPairs.Size(); ++k)
             mSideJEntries[fill[P.sphereOwner[KeySecond(mPairs.key[k])]]++] = std::uint32_t(k);
     }
+
+    // Pair chunks of whole spheres, so each chunk sums its spheres' side-i contacts alone. They
+    // depend on the list only, never on the thread count.
+    mChunkSphere.assign(1, 0);
+    for (std::size_t s = 0; s < ns; ++s)
+        if (mSpherePairStart[s + 1] - mSpherePairStart[mChunkSphere.back()] >= kChunk)
+            mChunkSphere.push_back(std::uint32_t(s + 1));
+    if (mChunkSphere.back() != ns) mChunkSphere.push_back(std::uint32_t(ns));
+    mSphereSum.resize(ns);
+    // Every pair's result starts at zero (the invariant PairForces keeps for pairs out of touch).
+    mPairResult.assign(mPairs.Size(), PairResult());
 }
 
 GranularWorld::Checkpoint GranularWorld::SaveCheckpoint()
@@ -408,7 +428,7 @@ template <int kHistory> void GranularWorld::PairForces()
     const std::vector<SphereKinematics>& K = mParticles.sphereKinematics;
     const std::size_t n = mPairs.Size();
     const std::size_t H = kHistory > 0 ? std::size_t(kHistory) : std::size_t(mModel->HistorySize());
-    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    const std::size_t chunks = mChunkSphere.empty() ? 0 : mChunkSphere.size() - 1;
     const std::size_t nmat = mMaterials.Count();
     const Real far = mRange;
     const bool periodic = mSettings.domain.AnyPeriodic();
@@ -422,82 +442,106 @@ template <int kHistory> void GranularWorld::PairForces()
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < chunks; ++c)
         {
-            const std::size_t b = c * kChunk, e = std::min(n, b + kChunk);
-            // Listed pairs out of range are settled here (no force, history released) so the model
-            // only sees pairs that can interact, packed densely.
-            std::size_t m = 0;
-            for (std::size_t k = b; k < e; ++k)
+            const std::uint32_t sphere0 = mChunkSphere[c], sphere1 = mChunkSphere[c + 1];
+            for (std::uint32_t sp = sphere0; sp < sphere1; ++sp)
+                mSphereSum[sp] = SideSum();
+            const std::size_t chunkEnd = mSpherePairStart[sphere1];
+            // A chunk holds about kChunk pairs (more when one sphere has many): model calls take at
+            // most kChunk at a time, and each sphere's sum runs on across them in contact order.
+            for (std::size_t b = mSpherePairStart[sphere0]; b < chunkEnd; b += kChunk)
             {
-                // Partner records are scattered: ask for them a few pairs ahead.
-                if (k + kPrefetch < n) __builtin_prefetch(&K[KeySecond(mPairs.key[k + kPrefetch])]);
-                const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
-                const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
-                Vec3 d = A.x - B.x;
-                if (periodic) d = image(d);
-                const Real reach = A.r + B.r, d2 = d.squaredNorm();
-                if (d2 >= (reach + far) * (reach + far) || d2 == 0)
+                const std::size_t e = std::min(chunkEnd, b + kChunk);
+                // Listed pairs out of range are settled here (no force, history released) so the
+                // model only sees pairs that can interact, packed densely.
+                std::size_t m = 0;
+                for (std::size_t k = b; k < e; ++k)
                 {
+                    // Partner records are scattered: ask for them a few pairs ahead, both cache
+                    // lines of the 128-byte record (the second holds v and w).
+                    if (k + kPrefetch < n) PrefetchRecord(&K[KeySecond(mPairs.key[k + kPrefetch])]);
+                    const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
+                    const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
+                    Vec3 d = A.x - B.x;
+                    if (periodic) d = image(d);
+                    const Real reach = A.r + B.r, d2 = d.squaredNorm();
+                    if (d2 >= (reach + far) * (reach + far) || d2 == 0)
+                    {
+                        // Most such pairs were out of touch last step too: their result is already
+                        // zero (a pair out of touch always holds a zero result), so only a contact
+                        // that just ended is written. Reading before writing spares clean lines.
+                        Real* hist = mPairs.history.data() + k * H;
+                        for (std::size_t h = 0; h < H; ++h)
+                            if (hist[h] != 0) hist[h] = 0.0;
+                        if (mPairs.touching[k])
+                        {
+                            mPairs.touching[k] = 0;
+                            mPairResult[k] = PairResult();
+                        }
+                        continue;
+                    }
+                    const Real dist = std::sqrt(d2);
+                    const Vec3 nrm = d * (1.0 / dist); // one division, not three
+                    const Real delta = reach - dist;
+                    // Contact point halfway through the overlap, at levers li, lj along the normal
+                    // from the sphere centres. With sphere-centre velocities, v_rel = v_i - v_j
+                    // - (li w_i + lj w_j) x n: one cross product.
+                    const Real li = A.r - 0.5 * delta, lj = B.r - 0.5 * delta;
+                    ch.leverI[m] = li;
+                    ch.leverJ[m] = lj;
+                    ch.vrel[m] = (A.v - B.v) - (li * A.w + lj * B.w).cross(nrm);
+                    ch.overlap[m] = delta;
+                    ch.normal[m] = nrm;
+                    ch.Rs[m] = A.r * B.r / reach;
+                    ch.ms[m] = 1.0 / (A.invMass + B.invMass);
+                    ch.pair[m] = std::uint32_t(A.material * nmat + B.material);
+                    const Real* from = mPairs.history.data() + k * H;
                     for (std::size_t h = 0; h < H; ++h)
-                        mPairs.history[k * H + h] = 0.0;
-                    mPairs.touching[k] = 0;
-                    mPairs.result[k] = ContactList::Result();
-                    continue;
+                        history[m * H + h] = from[h];
+                    index[m++] = std::uint32_t(k);
                 }
-                const Real dist = std::sqrt(d2);
-                const Vec3 nrm = d * (1.0 / dist); // one division, not three
-                const Real delta = reach - dist;
-                // Contact point halfway through the overlap, at levers li, lj along the normal from
-                // the sphere centres. With sphere-centre velocities, v_rel = v_i - v_j
-                // - (li w_i + lj w_j) x n: one cross product.
-                const Real li = A.r - 0.5 * delta, lj = B.r - 0.5 * delta;
-                ch.leverI[m] = li;
-                ch.leverJ[m] = lj;
-                ch.vrel[m] = (A.v - B.v) - (li * A.w + lj * B.w).cross(nrm);
-                ch.overlap[m] = delta;
-                ch.normal[m] = nrm;
-                ch.Rs[m] = A.r * B.r / reach;
-                ch.ms[m] = 1.0 / (A.invMass + B.invMass);
-                ch.pair[m] = std::uint32_t(A.material * nmat + B.material);
-                const Real* from = mPairs.history.data() + k * H;
-                for (std::size_t h = 0; h < H; ++h)
-                    history[m * H + h] = from[h];
-                index[m++] = std::uint32_t(k);
-            }
-            ContactBatch batch = ch.Batch(m, mDt, mMaterials.AllPairs().data());
-            batch.history = history;
-            batch.touching = touching;
-            mModel->Compute(batch);
-            // Scatter back, with torques and rolling moments, while the chunk is in cache.
-            for (std::size_t q = 0; q < m; ++q)
-            {
-                const std::size_t k = index[q];
-                Real* to = mPairs.history.data() + k * H;
-                for (std::size_t h = 0; h < H; ++h)
-                    to[h] = history[q * H + h];
-                mPairs.touching[k] = touching[q];
-                ContactList::Result& r = mPairs.result[k];
-                if (!touching[q])
+                ContactBatch batch = ch.Batch(m, mDt, mMaterials.AllPairs().data());
+                batch.history = history;
+                batch.touching = touching;
+                mModel->Compute(batch);
+                // Scatter back while the batch is in cache: j's share per pair, i's share summed
+                // into its sphere (the list is sorted by i, so the sum runs in contact order).
+                for (std::size_t q = 0; q < m; ++q)
                 {
-                    r = ContactList::Result();
-                    continue;
-                }
-                const Vec3& f = ch.force[q];
-                const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
-                const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
-                // Torque about each COM: (a - l n) x F on i and (a + l n) x (-F) on j, a the sphere's
-                // offset from its COM (zero for lone spheres).
-                const Vec3 nxf = ch.normal[q].cross(f);
-                r.force = f;
-                r.torqueI = -ch.leverI[q] * nxf;
-                r.torqueJ = -ch.leverJ[q] * nxf;
-                if (!A.centred) r.torqueI += A.arm.cross(f);
-                if (!B.centred) r.torqueJ -= B.arm.cross(f);
-                if (ch.roll[q] == 0) // mu_r = 0 for most materials: skip the roots
-                    r.rollI = r.rollJ = 0;
-                else
-                {
-                    r.rollI = ch.roll[q] * (A.arm - ch.leverI[q] * ch.normal[q]).norm();
-                    r.rollJ = ch.roll[q] * (B.arm + ch.leverJ[q] * ch.normal[q]).norm();
+                    const std::size_t k = index[q];
+                    Real* to = mPairs.history.data() + k * H;
+                    for (std::size_t h = 0; h < H; ++h)
+                        to[h] = history[q * H + h];
+                    mPairs.touching[k] = touching[q];
+                    PairResult& r = mPairResult[k];
+                    if (!touching[q])
+                    {
+                        r = PairResult();
+                        continue;
+                    }
+                    const Vec3& f = ch.force[q];
+                    const std::uint32_t i = KeyFirst(mPairs.key[k]);
+                    const SphereKinematics& A = K[i];
+                    const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
+                    // Torque about each COM: (a - l n) x F on i and (a + l n) x (-F) on j, a the
+                    // sphere's offset from its COM (zero for lone spheres).
+                    const Vec3 nxf = ch.normal[q].cross(f);
+                    Vec3 torqueI = -ch.leverI[q] * nxf;
+                    r.force = f;
+                    r.torqueJ = -ch.leverJ[q] * nxf;
+                    if (!A.centred) torqueI += A.arm.cross(f);
+                    if (!B.centred) r.torqueJ -= B.arm.cross(f);
+                    Real rollI = 0;
+                    if (ch.roll[q] == 0) // mu_r = 0 for most materials: skip the roots
+                        r.rollJ = 0;
+                    else
+                    {
+                        rollI = ch.roll[q] * (A.arm - ch.leverI[q] * ch.normal[q]).norm();
+                        r.rollJ = ch.roll[q] * (B.arm + ch.leverJ[q] * ch.normal[q]).norm();
+                    }
+                    SideSum& sum = mSphereSum[i];
+                    sum.force += f;
+                    sum.torque += torqueI;
+                    sum.roll += rollI;
                 }
             }
         }
@@ -626,27 +670,27 @@ void GranularWorld::Reduce()
 {
     ParticleStore& P = mParticles;
     const std::size_t nc = P.ClumpCount();
-    // Each clump sums its own contacts in a fixed order: first those where it is side i (a contiguous
-    // range, the list being sorted by i), then those where it is side j, then its wall contacts. No
-    // atomics: the same bits for any thread count. Non-touching contacts hold zeros.
+    // Each clump sums its own contacts in a fixed order: first its spheres' side-i sums (made in
+    // contact order by PairForces), then the contacts where it is side j, then its wall contacts.
+    // No atomics: the same bits for any thread count. Non-touching contacts hold zeros.
 #pragma omp parallel for schedule(static) if (nc >= kParallelMin)
     for (std::size_t c = 0; c < nc; ++c)
     {
-        Vec3 F = Vec3::Zero(), T = Vec3::Zero();
-        Real M = 0;
         const std::uint32_t s0 = P.firstSphere[c], s1 = s0 + P.sphereCount[c];
-        for (std::uint32_t k = mSpherePairStart[s0]; k < mSpherePairStart[s1]; ++k)
+        // A lone sphere starts from its side-i sum itself: the same additions, in the same order,
+        // as summing its contacts here.
+        Vec3 F = mSphereSum[s0].force, T = mSphereSum[s0].torque;
+        Real M = mSphereSum[s0].roll;
+        for (std::uint32_t s = s0 + 1; s < s1; ++s)
         {
-            const ContactList::Result& r = mPairs.result[k];
-            F += r.force;
-            T += r.torqueI;
-            M += r.rollI;
+            F += mSphereSum[s].force;
+            T += mSphereSum[s].torque;
+            M += mSphereSum[s].roll;
         }
         for (std::uint32_t e = mSideJStart[c]; e < mSideJStart[c + 1]; ++e)
         {
-            if (e + kPrefetch < mSideJEntries.size())
-                __builtin_prefetch(&mPairs.result[mSideJEntries[e + kPrefetch]]);
-            const ContactList::Result& r = mPairs.result[mSideJEntries[e]];
+            if (e + kPrefetch < mSideJEntries.size()) PrefetchRecord(&mPairResult[mSideJEntries[e + kPrefetch]]);
+            const PairResult& r = mPairResult[mSideJEntries[e]];
             F -= r.force;
             T += r.torqueJ;
             M += r.rollJ;

@@ -138,6 +138,25 @@ private:
     ContactList mPairs, mWallContacts;
     // Reduction index (see Reduce): side-i ranges per sphere, side-j contacts per clump.
     std::vector<std::uint32_t> mSpherePairStart, mSphereWallStart, mSideJStart, mSideJEntries;
+    // Pair chunks: runs of whole side-i spheres of about kChunk pairs, fixed at each rebuild
+    // whatever the thread count; chunk q holds spheres [mChunkSphere[q], mChunkSphere[q + 1]).
+    std::vector<std::uint32_t> mChunkSphere;
+    /// What a sphere pair gives side j (side i's share is summed per sphere as it is computed).
+    struct PairResult
+    {
+        Vec3 force = Vec3::Zero();   // on side i, N (j gets -force)
+        Vec3 torqueJ = Vec3::Zero(); // torque of -force about the COM of j's clump, N m
+        Real rollJ = 0;              // rolling-friction moment magnitude on j, N m
+    };
+    /// Sum over one sphere's side-i pair contacts, in contact order.
+    struct SideSum
+    {
+        Vec3 force = Vec3::Zero();  // N
+        Vec3 torque = Vec3::Zero(); // about the sphere's clump COM, N m
+        Real roll = 0;              // rolling-friction moment magnitude, N m
+    };
+    std::vector<PairResult> mPairResult; // per pair; all zero while a pair does not touch
+    std::vector<SideSum> mSphereSum;     // per sphere
     std::vector<std::uint32_t> mWallGroupStart; // first contact of each (sphere, wall) group
     bool mWallOverflow = false;                 // a wall found more contacts than slots
     std::vector<Vec3> mReference;               // sphere positions at the last rebuild

@@ -58,11 +58,13 @@ ContactList ReadContacts(hid_t loc, const std::string& name)
     c.keepGeometry = h5::GetAttrInt(g.Id(), "keep_geometry") != 0;
     c.key = h5::ReadU64(g.Id(), "key");
     c.history = h5::ReadReal(g.Id(), "history");
-    const std::vector<Real> r = h5::ReadReal(g.Id(), "result");
-    Require(r.size() == kResultReals * c.key.size() && c.history.size() == c.key.size() * c.historySize,
+    // A sphere-pair list keeps no results (the world recomputes them; those out of touch are zero).
+    const std::vector<Real> r = c.keepGeometry ? h5::ReadReal(g.Id(), "result") : std::vector<Real>();
+    Require((!c.keepGeometry || r.size() == kResultReals * c.key.size()) &&
+                c.history.size() == c.key.size() * c.historySize,
             "checkpoint: contact list '", name, "' is inconsistent");
-    c.result.resize(c.key.size());
-    for (std::size_t k = 0; k < c.key.size(); ++k)
+    c.result.resize(r.size() / kResultReals);
+    for (std::size_t k = 0; k < c.result.size(); ++k)
     {
         const Real* x = &r[kResultReals * k];
         c.result[k].force = Vec3(x[0], x[1], x[2]);
