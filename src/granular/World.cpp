@@ -689,7 +689,8 @@ void GranularWorld::Reduce()
         }
         for (std::uint32_t e = mSideJStart[c]; e < mSideJStart[c + 1]; ++e)
         {
-            if (e + kPrefetch < mSideJEntries.size()) PrefetchRecord(&mPairResult[mSideJEntries[e + kPrefetch]]);
+            if (e + kPrefetch < mSideJEntries.size())
+                PrefetchRecord(&mPairResult[mSideJEntries[e + kPrefetch]]);
             const PairResult& r = mPairResult[mSideJEntries[e]];
             F -= r.force;
             T += r.torqueJ;

@@ -155,8 +155,8 @@ private:
         Vec3 torque = Vec3::Zero(); // about the sphere's clump COM, N m
         Real roll = 0;              // rolling-friction moment magnitude, N m
     };
-    std::vector<PairResult> mPairResult; // per pair; all zero while a pair does not touch
-    std::vector<SideSum> mSphereSum;     // per sphere
+    std::vector<PairResult> mPairResult;        // per pair; all zero while a pair does not touch
+    std::vector<SideSum> mSphereSum;            // per sphere
     std::vector<std::uint32_t> mWallGroupStart; // first contact of each (sphere, wall) group
     bool mWallOverflow = false;                 // a wall found more contacts than slots
     std::vector<Vec3> mReference;               // sphere positions at the last rebuild
