@@ -9,7 +9,7 @@ namespace grit
 
 WheelRig::WheelRig(GranularWorld& soil, RigidWorld& rigid, const TriangleMesh& wheelMesh, MaterialId mat,
                    const WheelRigSettings& s, std::unique_ptr<WheelDriver> driver)
-    : mSoil(soil), mRigid(rigid), mS(s), mDriver(std::move(driver))
+    : mSoil(soil), mRigid(rigid), mS(s), mCoupling(soil, rigid), mDriver(std::move(driver))
 {
     Require(s.radius > 0 && s.width > 0 && s.mass > 0, "wheel rig: radius, width and mass must be positive");
     Require(mDriver != nullptr, "wheel rig: a driver is required");
@@ -28,11 +28,7 @@ WheelRig::WheelRig(GranularWorld& soil, RigidWorld& rigid, const TriangleMesh& w
     w.position = s.start;
     mWheel = rigid.AddBody(w);
     mJoint = rigid.AddWheelJoint(mCarriage, mWheel, 0.0, s.maxMotorTorque);
-    auto mesh = std::make_unique<MeshWall>(wheelMesh, mat);
-    mMesh = mesh.get();
-    mMesh->SetPose(s.start, Quat::Identity());
-    mMesh->ResetMotion();
-    mWall = soil.AddWall(std::move(mesh));
+    mCoupling.Couple(mWheel, wheelMesh, mat);
     mCarriageX = s.start.x();
 }
 
@@ -42,10 +38,8 @@ std::vector<Real> WheelRig::SaveState() const
     std::vector<Real> s = {mTime,           mCarriageX,   m.time,        m.netTraction,     m.grossTraction,
                            m.verticalForce, m.axleHeight, m.lowestPoint, m.forwardPosition, m.slip,
                            m.motorTorque};
-    const Vec3 &x = mMesh->Position(), &v = mMesh->Velocity(), &w = mMesh->AngularVelocity();
-    const Quat& q = mMesh->Orientation();
-    s.insert(s.end(),
-             {x.x(), x.y(), x.z(), q.w(), q.x(), q.y(), q.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()});
+    const std::vector<Real> c = mCoupling.SaveState();
+    s.insert(s.end(), c.begin(), c.end());
     const std::vector<Real> d = mDriver->SaveState();
     s.push_back(Real(d.size()));
     s.insert(s.end(), d.begin(), d.end());
@@ -54,32 +48,25 @@ std::vector<Real> WheelRig::SaveState() const
 
 void WheelRig::LoadState(const std::vector<Real>& s)
 {
-    constexpr std::size_t kFixed = 11 + 13 + 1;
+    constexpr std::size_t kCoupling = 19; // BodyCoupling::SaveState of one body
+    constexpr std::size_t kFixed = 11 + kCoupling + 1;
     Require(s.size() >= kFixed && s.size() == kFixed + std::size_t(s[kFixed - 1]),
             "wheel rig: saved state has the wrong length (", s.size(), " numbers)");
     mTime = s[0];
     mCarriageX = s[1];
     mLast = {s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10]};
-    mMesh->RestorePose(Vec3(s[11], s[12], s[13]), Quat(s[14], s[15], s[16], s[17]), Vec3(s[18], s[19], s[20]),
-                       Vec3(s[21], s[22], s[23]));
+    mCoupling.LoadState(std::vector<Real>(s.begin() + 11, s.begin() + 11 + kCoupling));
     mDriver->LoadState(std::vector<Real>(s.begin() + kFixed, s.end()));
-}
-
-void WheelRig::SyncMesh()
-{
-    mMesh->SetPose(mRigid.Position(mWheel), mRigid.Orientation(mWheel), mRigid.Velocity(mWheel),
-                   mRigid.AngularVelocity(mWheel));
 }
 
 void WheelRig::Step()
 {
     const Real dt = mSoil.TimeStep();
-    SyncMesh();
+    mCoupling.BeginStep();
     mSoil.Step(1);
+    mCoupling.EndSoil();
     const Vec3 centre = mRigid.Position(mWheel);
-    Vec3 F, T;
-    mSoil.WallWrench(mWall, centre, F, T);
-    mRigid.SetExternalWrench(mWheel, F, T);
+    const Vec3 &F = mCoupling.Force(0), &T = mCoupling.Torque(0);
 
     // The driver commands the step that ends at t + dt.
     const WheelCommand cmd = mDriver->Command({mTime, centre.z(), mS.radius});

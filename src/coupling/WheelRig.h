@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/TriangleMesh.h"
+#include "coupling/BodyCoupling.h"
 #include "coupling/MeshWall.h"
 #include "coupling/WheelDriver.h"
 #include "granular/World.h"
@@ -38,7 +39,8 @@ struct WheelMeasurements
     Real motorTorque = 0;     ///< torque the axle motor applied, N m
 };
 
-/// Coupled stepping, in this order each step (forces are held over the Bullet step):
+/// Coupled stepping through a BodyCoupling of the one wheel, in this order each step (forces are
+/// held over the Bullet step):
 ///  1. the wheel's Bullet pose and velocity become the mesh wall's pose;
 ///  2. the granular world steps (contacts see the wheel surface velocity v + w x r);
 ///  3. the soil's force and torque on the wheel (about its centre) become Bullet external loads;
@@ -52,7 +54,7 @@ public:
              const WheelRigSettings& settings, std::unique_ptr<WheelDriver> driver);
     void Step();
     const WheelMeasurements& Last() const { return mLast; }
-    std::size_t WallIndex() const { return mWall; }
+    std::size_t WallIndex() const { return mCoupling.Wall(0); }
     /// The rig's own state between steps (time, carriage, last measurements, driver and mesh pose);
     /// the granular and rigid worlds save theirs separately.
     std::vector<Real> SaveState() const;
@@ -60,13 +62,11 @@ public:
     BodyHandle Wheel() const { return mWheel; }
 
 private:
-    void SyncMesh();
-
     GranularWorld& mSoil;
     RigidWorld& mRigid;
     WheelRigSettings mS;
-    MeshWall* mMesh = nullptr;
-    std::size_t mWall = 0, mJoint = 0;
+    BodyCoupling mCoupling; // the wheel's mesh and soil loads (coupling 0)
+    std::size_t mJoint = 0;
     BodyHandle mCarriage = 0, mWheel = 0;
     std::unique_ptr<WheelDriver> mDriver;
     Real mTime = 0, mCarriageX = 0;
