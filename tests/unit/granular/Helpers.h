@@ -60,6 +60,42 @@ inline std::unique_ptr<ContactModel> HertzMindlin(TensionPolicy p = TensionPolic
     return std::make_unique<HertzMindlinModel>(s);
 }
 
+/// What one model call gave one contact.
+struct OneContact
+{
+    Vec3 force = Vec3::Zero(); ///< on side i, N
+    Real rollingLoad = 0;      ///< mu_r F_load, N
+    bool touching = false;
+};
+
+/// Runs `model` on a single contact with pair coefficients `c`: overlap delta (m), unit normal n,
+/// relative velocity v (m/s), R* (m), m* (kg), time step dt (s); `hist` holds the model's
+/// HistorySize() values and is updated in place.
+inline OneContact ComputeOne(const ContactModel& model, const PairCoeffs& c, Real delta, const Vec3& n,
+                             const Vec3& v, Real Rstar, Real mstar, Real dt, Real* hist)
+{
+    const std::uint32_t pair = 0;
+    std::uint8_t touching = 0;
+    OneContact out;
+    ContactBatch b;
+    b.count = 1;
+    b.dt = dt;
+    b.overlap = &delta;
+    b.normal = &n;
+    b.relativeVelocity = &v;
+    b.Rstar = &Rstar;
+    b.mstar = &mstar;
+    b.pair = &pair;
+    b.pairs = &c;
+    b.history = hist;
+    b.force = &out.force;
+    b.rollingLoad = &out.rollingLoad;
+    b.touching = &touching;
+    model.Compute(b);
+    out.touching = touching != 0;
+    return out;
+}
+
 /// Hertz answers for an undamped head-on impact (verification-benchmarks.md).
 struct HertzAnswer
 {

@@ -16,29 +16,10 @@ constexpr Real kE = 2.5e7, kNu = 0.25, kGamma = 9.0, kR = 0.0095; // GEMM-like, 
 Real ModelForce(const ContactModel& model, const PairCoeffs& c, Real delta, Real Rstar,
                 std::vector<Real>& hist, bool& touching)
 {
-    const Vec3 n = Vec3::UnitZ(), v = Vec3::Zero();
-    const Real m = 1.0;
-    const std::uint32_t pair = 0;
-    Vec3 f;
-    Real roll;
-    std::uint8_t t;
-    ContactBatch b;
-    b.count = 1;
-    b.dt = 1e-5;
-    b.overlap = &delta;
-    b.normal = &n;
-    b.relativeVelocity = &v;
-    b.Rstar = &Rstar;
-    b.mstar = &m;
-    b.pair = &pair;
-    b.pairs = &c;
-    b.history = hist.data();
-    b.force = &f;
-    b.rollingLoad = &roll;
-    b.touching = &t;
-    model.Compute(b);
-    touching = t != 0;
-    return f.z();
+    const OneContact r =
+        ComputeOne(model, c, delta, Vec3::UnitZ(), Vec3::Zero(), Rstar, 1.0, 1e-5, hist.data());
+    touching = r.touching;
+    return r.force.z();
 }
 
 PairCoeffs Coeffs()

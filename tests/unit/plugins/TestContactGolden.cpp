@@ -56,26 +56,9 @@ std::vector<std::vector<Real>> Run(const ContactModel& model)
         const Vec3 tangent1(std::cos(th), 0, -std::sin(th)), tangent2 = Vec3::UnitY();
         const Vec3 v = -0.05 * std::cos(kPi * k / 50.0) * n + 0.03 * std::cos(0.2 * k) * tangent1 +
                        0.02 * std::sin(0.15 * k) * tangent2;
-        const std::uint32_t pair = 0;
-        Vec3 f;
-        Real roll;
-        std::uint8_t touching;
-        ContactBatch b;
-        b.count = 1;
-        b.dt = kDt;
-        b.overlap = &delta;
-        b.normal = &n;
-        b.relativeVelocity = &v;
-        b.Rstar = &Rstar;
-        b.mstar = &mstar;
-        b.pair = &pair;
-        b.pairs = &c;
-        b.history = hist.data();
-        b.force = &f;
-        b.rollingLoad = &roll;
-        b.touching = &touching;
-        model.Compute(b);
-        std::vector<Real> row = {Real(k), delta, f.x(), f.y(), f.z(), roll, Real(touching)};
+        const OneContact r = ComputeOne(model, c, delta, n, v, Rstar, mstar, kDt, hist.data());
+        std::vector<Real> row = {Real(k),     delta,         r.force.x(),     r.force.y(),
+                                 r.force.z(), r.rollingLoad, Real(r.touching)};
         row.insert(row.end(), hist.begin(), hist.end());
         rows.push_back(row);
     }
