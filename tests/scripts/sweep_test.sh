@@ -13,8 +13,13 @@ import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 4, rows
 assert {(r["material"], float(r["slip"])) for r in rows} == {("1311", 0.1), ("1311", 0.4), ("1308", 0.1), ("1308", 0.4)}
+import math
 for r in rows:
     assert abs(float(r["vertical_force_N"])) > 0 and int(r["samples"]) > 0, r
+    for q in ["net_traction_sem_N", "gross_traction_sem_N", "sinkage_sem_m"]:
+        v = float(r[q])  # standard error of the window mean (NaN for windows under 20 records)
+        assert math.isnan(v) or v >= 0, (q, r)
+        assert int(r["samples"]) < 40 or not math.isnan(v), (q, r)
 print("sweep table: 4 cases")
 PY
 again=$("${sweep[@]}")
