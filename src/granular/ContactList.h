@@ -18,16 +18,13 @@ struct ContactList
     bool keepGeometry = false; ///< a wall-contact list (keeps `geometry` and `present`)
     std::vector<std::uint64_t> key;
     std::vector<Real> history; ///< historySize values per contact (model-defined)
-    // Results of the last force evaluation, per contact.
-    /// What one contact gives its two clumps; all zero when it does not touch. Packed so the
-    /// per-clump reduction reads one record per contact.
+    /// Wall contacts only (sphere pairs keep theirs in the world): what the contact gives the
+    /// sphere's clump; all zero when it does not touch.
     struct Result
     {
         Vec3 force = Vec3::Zero();   ///< on side i, N
         Vec3 torqueI = Vec3::Zero(); ///< torque of `force` about the COM of i's clump, N m
-        Vec3 torqueJ = Vec3::Zero(); ///< torque of -force about the COM of j's clump (sphere pairs), N m
         Real rollI = 0;              ///< rolling-friction moment magnitude on i, mu_r F_load d_i, N m
-        Real rollJ = 0;              ///< same on j (sphere pairs), N m
     };
     std::vector<Result> result;
     std::vector<Vec3> point; ///< contact point, world, m (wall contacts only)

@@ -15,7 +15,7 @@ void WriteReals(hid_t g, const std::string& name, const std::vector<Real>& v)
     h5::Write(g, name, v.data(), {hsize_t(v.size())});
 }
 
-constexpr int kResultReals = 11;   // force, torqueI, torqueJ, rollI, rollJ
+constexpr int kResultReals = 7;    // force, torqueI, rollI (wall contacts)
 constexpr int kGeometryReals = 10; // overlap, normal, point, velocity
 
 void WriteContacts(hid_t loc, const std::string& name, const ContactList& c)
@@ -29,9 +29,9 @@ void WriteContacts(hid_t loc, const std::string& name, const ContactList& c)
     r.reserve(kResultReals * c.result.size());
     for (const auto& x : c.result)
     {
-        for (const Vec3* v : {&x.force, &x.torqueI, &x.torqueJ})
+        for (const Vec3* v : {&x.force, &x.torqueI})
             r.insert(r.end(), {v->x(), v->y(), v->z()});
-        r.insert(r.end(), {x.rollI, x.rollJ});
+        r.push_back(x.rollI);
     }
     WriteReals(g.Id(), "result", r);
     h5::WriteVectors(g.Id(), "point", c.point);
@@ -69,9 +69,7 @@ ContactList ReadContacts(hid_t loc, const std::string& name)
         const Real* x = &r[kResultReals * k];
         c.result[k].force = Vec3(x[0], x[1], x[2]);
         c.result[k].torqueI = Vec3(x[3], x[4], x[5]);
-        c.result[k].torqueJ = Vec3(x[6], x[7], x[8]);
-        c.result[k].rollI = x[9];
-        c.result[k].rollJ = x[10];
+        c.result[k].rollI = x[6];
     }
     c.point = h5::ReadVectors(g.Id(), "point");
     const std::vector<Real> geo = h5::ReadReal(g.Id(), "geometry");
