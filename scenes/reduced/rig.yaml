@@ -23,13 +23,14 @@ variables:
   window_lo: "-0.25"        # m: averaging window of the wheel's x
   window_hi: "0.25"
   time_step: "2.07e-5"      # s: the paper's (5 % of the Rayleigh step)
+  bed_seed: "1"             # random seed of the bed's packing: repeats on other seeds measure scatter
 templates:
   gemm_pair: {chain: {count: 2, radius: 0.0095, overlap: 0.3747}}
 distributions:
   gemm_sizes: {type: normal, sigma: 0.1, min: 0.7, max: 1.3}
 contact_model: {name: auto}
 bed:
-  file: ../beds/reduced_gemm${material}_x${hi_x}_l${layers}.h5
+  file: ../beds/reduced_gemm${material}_x${hi_x}_l${layers}_s${bed_seed}.h5
   box: {lo: ["${lo_x}", -0.24, 0.0], hi: ["${hi_x}", 0.24, "${top}"]}
   wall_material: gemm${material}_geometry
   template: gemm_pair
@@ -41,7 +42,7 @@ bed:
   block_settle_time: 0.5
   max_settle_time: 2.0
   kinetic_energy: 0.1       # J over about 13 000 clumps
-  seed: 1
+  seed: "${bed_seed}"
 wheel:
   mesh: ../../meshes/wheel_smooth.obj
   material: gemm${material}_geometry

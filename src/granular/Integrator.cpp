@@ -10,6 +10,10 @@ namespace grit
 
 namespace
 {
+// Series coefficients as products: a division by a constant is not turned into a multiplication
+// by the compiler (it is not exact), and it costs as much as a square root.
+constexpr Real kSixth = 1.0 / 6.0, k24th = 1.0 / 24.0, k120th = 1.0 / 120.0;
+
 // Quaternion of a rotation by `angle` (rad) about body axis k.
 // sin and cos of x; DEM steps turn by tiny angles, where the series equals sin and cos to round-off
 // (the first omitted terms are below 1e-20) and costs far less than calling them.
@@ -18,8 +22,8 @@ inline void SinCos(Real x, Real& s, Real& c)
     if (std::abs(x) < 1e-3)
     {
         const Real x2 = x * x;
-        s = x * (1.0 - x2 / 6.0 + x2 * x2 / 120.0);
-        c = 1.0 - x2 / 2.0 + x2 * x2 / 24.0;
+        s = x * (1.0 - x2 * kSixth + x2 * x2 * k120th);
+        c = 1.0 - x2 / 2.0 + x2 * x2 * k24th;
     }
     else
     {
@@ -60,16 +64,36 @@ inline Vec3 SphereKick(const Vec3& L, Real rollImpulse)
     return L * (std::max(l - rollImpulse, 0.0) / l);
 }
 
+// 1 / |q| for a quaternion whose squared norm is n2. A step's rotation keeps |q| = 1 to round-off,
+// where one Newton step of 1/sqrt from 1, (3 - n2) / 2, is exact to O((n2 - 1)^2) (below 1e-30)
+// and needs no square root or division; larger drift takes the exact path.
+inline Real InverseNorm(Real n2)
+{
+    return std::abs(n2 - 1.0) < 1e-8 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
+}
+
 // Isotropic rotation step, shared with FreeRotation.
 inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt)
 {
     const Real w2 = w.squaredNorm();
     if (w2 == 0) return q0;
-    // q <- (cos(angle/2), sin(angle/2) axis) q.
-    const Real wn = std::sqrt(w2);
-    Real sn, c;
-    SinCos(0.5 * wn * dt, sn, c);
-    const Real sOverW = sn / wn;
+    // q <- (cos(angle/2), sin(angle/2) axis) q, angle = |w| dt. For the tiny angles of DEM steps the
+    // series of cos(x) and sin(x)/x in x^2 (x the half angle) need no root of w2: terms omitted are
+    // below 1e-20, as in SinCos.
+    const Real x2 = 0.25 * w2 * dt * dt;
+    Real c, sOverW;
+    if (x2 < 1e-6)
+    {
+        c = 1.0 - x2 / 2.0 + x2 * x2 * k24th;
+        sOverW = 0.5 * dt * (1.0 - x2 * kSixth + x2 * x2 * k120th);
+    }
+    else
+    {
+        const Real wn = std::sqrt(w2);
+        Real sn;
+        SinCos(0.5 * wn * dt, sn, c);
+        sOverW = sn / wn;
+    }
     // Hamilton product dq * q0 written out, then renormalised.
     const Real dw = c, dx = sOverW * w.x(), dy = sOverW * w.y(), dz = sOverW * w.z();
     const Real qw = q0.w(), qx = q0.x(), qy = q0.y(), qz = q0.z();
@@ -77,7 +101,7 @@ inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt)
     const Real rx = dw * qx + dx * qw + dy * qz - dz * qy;
     const Real ry = dw * qy - dx * qz + dy * qw + dz * qx;
     const Real rz = dw * qz + dx * qy - dy * qx + dz * qw;
-    const Real inv = 1.0 / std::sqrt(rw * rw + rx * rx + ry * ry + rz * rz);
+    const Real inv = InverseNorm(rw * rw + rx * rx + ry * ry + rz * rz);
     return Quat(rw * inv, rx * inv, ry * inv, rz * inv);
 }
 
@@ -147,7 +171,8 @@ Quat FreeRotation(const Quat& q0, const Vec3& L, const Vec3& I, Real dt)
     SubFlow(2, dt, I, q, pi);
     SubFlow(1, 0.5 * dt, I, q, pi);
     SubFlow(0, 0.5 * dt, I, q, pi);
-    return q.normalized();
+    const Real inv = InverseNorm(q.squaredNorm());
+    return Quat(q.w() * inv, q.x() * inv, q.y() * inv, q.z() * inv);
 }
 
 Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std::vector<Vec3>& reference)

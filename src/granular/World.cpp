@@ -28,6 +28,15 @@ template <class T> inline void PrefetchRecord(const T* p)
         __builtin_prefetch(c + off);
     __builtin_prefetch(c + sizeof(T) - 1); // the last line of a record that starts mid-line
 }
+
+// The same for a record about to be written: its lines are fetched for ownership.
+template <class T> inline void PrefetchForWrite(T* p)
+{
+    char* c = reinterpret_cast<char*>(p);
+    for (std::size_t off = 0; off < sizeof(T); off += 64)
+        __builtin_prefetch(c + off, 1);
+    __builtin_prefetch(c + sizeof(T) - 1, 1);
+}
 } // namespace
 
 GranularWorld::GranularWorld(const WorldSettings& settings) : mSettings(settings)
@@ -242,11 +251,13 @@ void GranularWorld::BuildIndex()
         ++mSideJStart[P.sphereOwner[KeySecond(key)] + 1];
     for (std::size_t c = 0; c < nc; ++c)
         mSideJStart[c + 1] += mSideJStart[c];
-    mSideJEntries.resize(mPairs.Size());
+    // Pair k's j-share is stored at its place in side-j order, so Reduce reads the shares of each
+    // clump in one sequential run; PairForces fetches the scattered line for writing ahead of time.
+    mPairSlot.resize(mPairs.Size());
     {
         std::vector<std::uint32_t> fill(mSideJStart.begin(), mSideJStart.end() - 1);
         for (std::size_t k = 0; k < mPairs.Size(); ++k)
-            mSideJEntries[fill[P.sphereOwner[KeySecond(mPairs.key[k])]]++] = std::uint32_t(k);
+            mPairSlot[k] = fill[P.sphereOwner[KeySecond(mPairs.key[k])]]++;
     }
 
     // Pair chunks of whole spheres, so each chunk sums its spheres' side-i contacts alone. They
@@ -475,7 +486,7 @@ template <int kHistory> void GranularWorld::PairForces()
                         if (mPairs.touching[k])
                         {
                             mPairs.touching[k] = 0;
-                            mPairResult[k] = PairResult();
+                            mPairResult[mPairSlot[k]] = PairResult();
                         }
                         continue;
                     }
@@ -497,6 +508,9 @@ template <int kHistory> void GranularWorld::PairForces()
                     const Real* from = mPairs.history.data() + k * H;
                     for (std::size_t h = 0; h < H; ++h)
                         history[m * H + h] = from[h];
+                    // Its j-share is written after the model call, to a scattered place: fetch
+                    // that line for writing now, so the store does not wait for it then.
+                    PrefetchForWrite(&mPairResult[mPairSlot[k]]);
                     index[m++] = std::uint32_t(k);
                 }
                 ContactBatch batch = ch.Batch(m, mDt, mMaterials.AllPairs().data());
@@ -512,7 +526,7 @@ template <int kHistory> void GranularWorld::PairForces()
                     for (std::size_t h = 0; h < H; ++h)
                         to[h] = history[q * H + h];
                     mPairs.touching[k] = touching[q];
-                    PairResult& r = mPairResult[k];
+                    PairResult& r = mPairResult[mPairSlot[k]];
                     if (!touching[q])
                     {
                         r = PairResult();
@@ -689,9 +703,7 @@ void GranularWorld::Reduce()
         }
         for (std::uint32_t e = mSideJStart[c]; e < mSideJStart[c + 1]; ++e)
         {
-            if (e + kPrefetch < mSideJEntries.size())
-                PrefetchRecord(&mPairResult[mSideJEntries[e + kPrefetch]]);
-            const PairResult& r = mPairResult[mSideJEntries[e]];
+            const PairResult& r = mPairResult[e];
             F -= r.force;
             T += r.torqueJ;
             M += r.rollJ;

@@ -137,7 +137,8 @@ private:
     NeighborGrid mGrid;
     ContactList mPairs, mWallContacts;
     // Reduction index (see Reduce): side-i ranges per sphere, side-j contacts per clump.
-    std::vector<std::uint32_t> mSpherePairStart, mSphereWallStart, mSideJStart, mSideJEntries;
+    std::vector<std::uint32_t> mSpherePairStart, mSphereWallStart, mSideJStart;
+    std::vector<std::uint32_t> mPairSlot; // per pair: where its j-share is kept (side-j order)
     // Pair chunks: runs of whole side-i spheres of about kChunk pairs, fixed at each rebuild
     // whatever the thread count; chunk q holds spheres [mChunkSphere[q], mChunkSphere[q + 1]).
     std::vector<std::uint32_t> mChunkSphere;
@@ -155,7 +156,7 @@ private:
         Vec3 torque = Vec3::Zero(); // about the sphere's clump COM, N m
         Real roll = 0;              // rolling-friction moment magnitude, N m
     };
-    std::vector<PairResult> mPairResult;        // per pair; all zero while a pair does not touch
+    std::vector<PairResult> mPairResult;        // per pair, in side-j order; zero while out of touch
     std::vector<SideSum> mSphereSum;            // per sphere
     std::vector<std::uint32_t> mWallGroupStart; // first contact of each (sphere, wall) group
     bool mWallOverflow = false;                 // a wall found more contacts than slots
