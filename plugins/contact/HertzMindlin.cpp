@@ -21,8 +21,11 @@ std::vector<std::string> HertzMindlinModel::MaterialKeys() const
     return {"restitution", "static_friction", "rolling_friction"};
 }
 
-void HertzMindlinModel::Compute(const ContactBatch& b) const
+void HertzMindlinModel::Compute(const ContactBatch& batch) const
 {
+    // A local copy: the stores through its output pointers cannot alias it, so its pointers stay in
+    // registers instead of being reloaded for every contact.
+    const ContactBatch b = batch;
     const bool clip = mSettings.tension == TensionPolicy::Clip;
     for (std::size_t k = 0; k < b.count; ++k)
     {

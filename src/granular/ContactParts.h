@@ -54,9 +54,19 @@ inline Vec3 MindlinTangential(Vec3& xi, const Vec3& n, const Vec3& vt, Real dt, 
     const Real before = xi.squaredNorm();
     if (before > 0)
     {
-        xi -= n * n.dot(xi);
-        const Real after = xi.squaredNorm();
-        if (after > 0) xi *= std::sqrt(before / after);
+        const Real along = n.dot(xi);
+        xi -= n * along;
+        // Rescale to the old length: by 1 / sqrt(1 - t), t = along^2 / before. The normal turns by
+        // a tiny angle per step, so t is tiny and the series 1 + t/2 + 3t^2/8 (next term below 1e-18)
+        // spares the square root; a large turn takes the exact path.
+        const Real t = along * along / before;
+        if (t < 1e-6)
+            xi *= 1.0 + t * (0.5 + 0.375 * t);
+        else
+        {
+            const Real after = xi.squaredNorm();
+            if (after > 0) xi *= std::sqrt(before / after);
+        }
     }
     xi += vt * dt;
     const Vec3 damp = -ct * vt;

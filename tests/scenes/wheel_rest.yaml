@@ -1,7 +1,9 @@
 # The wheel resting on a bed with its slider free carries its weight: the mean vertical soil force
-# over 0.6 ... 1.0 s (several periods of its bounce on the soil) equals m g = 99.93 kg x 9.81 m/s^2 = 980.33 N within 1 %, and the net
-# traction is near zero. A small bed of single GEMM 1311 spheres, built by the bed factory (ctest
-# sets variables.bed_dir to a folder in the build tree).
+# over 0.8 ... 1.4 s equals m g = 99.93 kg x 9.81 m/s^2 = 980.33 N within 1 %, and the net traction
+# is near zero. The window spans several periods of the wheel's bounce on the soil and starts late
+# enough for the bounce to have decayed: a window mean is off by m dv / T (dv the change of vertical
+# speed across the window, T its length). A small bed of single GEMM 1311 spheres, built by the bed
+# factory (ctest sets variables.bed_dir to a folder in the build tree).
 grit: 1
 variables:
   bed_dir: beds
@@ -19,8 +21,8 @@ bed:
   distribution: sand
   material: gemm1311
   fill_height: 0.12
-  max_settle_time: 0.35
-  kinetic_energy: 0.005
+  max_settle_time: 0.8
+  kinetic_energy: 0.001
 wheel:
   mesh: ../../meshes/wheel_smooth.obj
   material: gemm1311_geometry
@@ -32,9 +34,9 @@ wheel:
   driver: {name: constant_slip, settings: {omega: 0, slip: 0}}
 solver:
   time_step: 2.07e-5
-  end_time: 1.0
+  end_time: 1.4
 output:
   timeseries_every: 1
 expect:
-  - {name: wheel weight carried, quantity: vertical_force, stat: mean, time: [0.6, 1.0], value: 980.33, tolerance: 0.01}
-  - {name: no net traction at rest, quantity: net_traction, stat: mean, time: [0.6, 1.0], value: 0, absolute_tolerance: 49}
+  - {name: wheel weight carried, quantity: vertical_force, stat: mean, time: [0.8, 1.4], value: 980.33, tolerance: 0.01}
+  - {name: no net traction at rest, quantity: net_traction, stat: mean, time: [0.8, 1.4], value: 0, absolute_tolerance: 49}
