@@ -48,7 +48,7 @@ check("Not run yet: `tools/convergence`" in text, "missing convergence not repor
 
 # Convergence table: a variant 4 % off passes, 6 % off fails.
 conv = os.path.join(d, "conv")
-for variant, scale in [("base", 1.0), ("deeper", 1.04), ("dt4", 1.06)]:
+for variant, scale in [("base", 1.0), ("deeper", 1.04), ("dt4", 1.06), ("seed2", 0.93)]:
     os.makedirs(os.path.join(conv, variant))
     with open(os.path.join(conv, variant, "summary.csv"), "w", newline="") as f:
         w = csv.writer(f)
@@ -60,4 +60,9 @@ rows = {r["variant"]: r for r in csv.DictReader(open(os.path.join(d, "convergenc
 check(abs(float(rows["deeper"]["net_traction_N_change"]) - 0.04) < 1e-9, "deeper change")
 check(rows["deeper"]["within_5pct"] == "yes" and rows["dt4"]["within_5pct"] == "no", "5 % flags")
 check(rows["base"]["within_5pct"] == "", "base is not judged")
+# A repeat on another bed seed is reported as scatter, not counted as a variant case.
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
+text = open(out).read()
+check("Scatter between bed samples (1 repeat of base cases" in text and "net traction 7.0 %" in text, "seed scatter")
+check("1 of 2 variant cases move every mean by at most 5 %" in text, "seed repeats are not variant cases")
 print("validation report and convergence table: OK")
