@@ -32,21 +32,141 @@ inline void SinCos(Real x, Real& s, Real& c)
     }
 }
 
-// One exact sub-flow about body axis k over time h: the body turns by theta = h pi_k / I_k, and the
-// body-frame momentum pi turns the other way. One half-angle sine and cosine serve both.
-void SubFlow(int k, Real h, const Vec3& I, Quat& q, Vec3& pi)
+// 1 / |q| for a quaternion whose squared norm is n2. A step's rotation keeps |q| = 1 to round-off,
+// where one Newton step of 1/sqrt from 1, (3 - n2) / 2, is exact to O((n2 - 1)^2) (below 1e-30)
+// and needs no square root or division; larger drift takes the exact path.
+inline Real InverseNorm(Real n2)
 {
-    const Real theta = h * pi[k] / I[k];
+    return std::abs(n2 - 1.0) < 1e-8 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
+}
+
+// One exact sub-flow about body axis K over time h: the body turns by theta = h pi_K / I_K, and the
+// body-frame momentum pi turns the other way. One half-angle sine and cosine serve both. K is a
+// template argument so the axis bookkeeping folds away, and the quaternion product with a rotation
+// about one axis is written out (8 products instead of 16).
+template <int K> inline void SubFlow(Real h, const Vec3& invI, Quat& q, Vec3& pi)
+{
+    const Real theta = h * pi[K] * invI[K];
     Real sh, ch;
     SinCos(0.5 * theta, sh, ch);
     const Real c = ch * ch - sh * sh, s = 2.0 * sh * ch; // cos(theta), sin(theta)
-    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
     const Real pa = pi[a], pb = pi[b];
     pi[a] = c * pa + s * pb;
     pi[b] = -s * pa + c * pb;
-    Quat r(ch, 0, 0, 0);
-    r.coeffs()[k] = sh; // coeffs() order is x, y, z, w
-    q = q * r;
+    // q <- q (ch, sh e_K).
+    const Real w = q.w();
+    Vec3 v = q.vec();
+    const Real vk = v[K], va = v[a], vb = v[b];
+    v[K] = vk * ch + w * sh;
+    v[a] = va * ch + vb * sh;
+    v[b] = vb * ch - va * sh;
+    q = Quat(w * ch - vk * sh, v.x(), v.y(), v.z());
+}
+
+// Angular velocity omega = R diag(1/I) R^T L (rad/s) with the clump's rotation matrix R at hand.
+inline Vec3 AngularVelocityR(const ParticleStore& p, std::size_t c, const Vec3& L, const Mat3& R)
+{
+    return R * p.invInertia[c].cwiseProduct(R.transpose() * L);
+}
+
+// KickedMomentum with the rotation matrix of q at hand.
+inline Vec3 KickedMomentumR(const ParticleStore& p, std::size_t c, const Vec3& L0, Real h, const Mat3& R)
+{
+    Vec3 L = L0 + h * p.torque[c];
+    const Real Mr = p.rollingMoment[c];
+    if (Mr > 0)
+    {
+        // Eq. 11 acts against the particle's own angular velocity. Taking at most the momentum
+        // along that direction makes it stop a rolling particle, never spin it backwards (and hold
+        // it at rest while the other torques are smaller than the rolling moment).
+        const Vec3 w = AngularVelocityR(p, c, L, R);
+        const Real wn = w.norm();
+        if (wn > 0)
+        {
+            const Vec3 dir = w / wn;
+            const Real along = std::max(L.dot(dir), 0.0);
+            L -= std::min(h * Mr, along) * dir;
+        }
+    }
+    return L;
+}
+
+inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt);
+
+// q <- q (c, s e_K): the product with a rotation about body axis K written out.
+template <int K> inline Quat TimesAxisRotation(const Quat& q, Real c, Real s)
+{
+    constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
+    Vec3 v = q.vec();
+    const Real vk = v[K], va = v[a], vb = v[b];
+    v[K] = vk * c + q.w() * s;
+    v[a] = va * c + vb * s;
+    v[b] = vb * c - va * s;
+    return Quat(q.w() * c - vk * s, v.x(), v.y(), v.z());
+}
+
+// Exact free rotation over dt of a body symmetric about body axis K (the other two moments equal,
+// I_p): R(t) = exp(t [L / I_p]x) R0 exp(t [beta e_K]x) with beta = (1/I_K - 1/I_p) pi_K and
+// pi_K = (R0^T L)_K, which is conserved (Landau & Lifshitz, Mechanics, Sec. 33). Both factors are
+// rotations about one fixed axis, so it costs less than the splitting and has no splitting error.
+template <int K> inline Quat AxisymmetricRotation(const Quat& q0, const Vec3& L, const Vec3& invI, Real dt)
+{
+    constexpr int a = (K + 1) % 3;
+    const Real piK = (q0.conjugate() * L)[K];
+    const Quat q1 = RotateIsotropic(q0, L * invI[a], dt); // the precession about L
+    // The spin about the body axis, by the small-angle series of RotateIsotropic.
+    const Real half = 0.5 * (invI[K] - invI[a]) * piK * dt, x2 = half * half;
+    Real sh, ch;
+    if (x2 < 1e-6)
+    {
+        ch = 1.0 - 0.5 * x2 + x2 * x2 * k24th;
+        sh = half * (1.0 - x2 * kSixth + x2 * x2 * k120th);
+    }
+    else
+        SinCos(half, sh, ch);
+    const Quat q = TimesAxisRotation<K>(q1, ch, sh);
+    const Real inv = InverseNorm(q.squaredNorm());
+    return Quat(q.w() * inv, q.x() * inv, q.y() * inv, q.z() * inv);
+}
+
+// FreeRotation for a non-isotropic body with 1/I at hand.
+inline Quat SplitRotation(const Quat& q0, const Vec3& L, const Vec3& invI, Real dt)
+{
+    Quat q = q0;
+    Vec3 pi = q.conjugate() * L;
+    SubFlow<0>(0.5 * dt, invI, q, pi);
+    SubFlow<1>(0.5 * dt, invI, q, pi);
+    SubFlow<2>(dt, invI, q, pi);
+    SubFlow<1>(0.5 * dt, invI, q, pi);
+    SubFlow<0>(0.5 * dt, invI, q, pi);
+    const Real inv = InverseNorm(q.squaredNorm());
+    return Quat(q.w() * inv, q.x() * inv, q.y() * inv, q.z() * inv);
+}
+
+// The rotation step of a non-isotropic body: symmetric about `axis` (0-2) or general (-1).
+inline Quat BodyRotation(const Quat& q0, const Vec3& L, const Vec3& invI, int axis, Real dt)
+{
+    switch (axis)
+    {
+    case 0:
+        return AxisymmetricRotation<0>(q0, L, invI, dt);
+    case 1:
+        return AxisymmetricRotation<1>(q0, L, invI, dt);
+    case 2:
+        return AxisymmetricRotation<2>(q0, L, invI, dt);
+    default:
+        return SplitRotation(q0, L, invI, dt);
+    }
+}
+
+// Which body axis the moments I are symmetric about (exactly equal other two), or -1.
+inline int SymmetryAxis(const Vec3& I)
+{
+    if (I[1] == I[2]) return 0;
+    if (I[0] == I[2]) return 1;
+    if (I[0] == I[1]) return 2;
+    return -1;
 }
 
 bool Isotropic(const Vec3& I)
@@ -62,14 +182,6 @@ inline Vec3 SphereKick(const Vec3& L, Real rollImpulse)
     const Real l = L.norm();
     if (l == 0) return L;
     return L * (std::max(l - rollImpulse, 0.0) / l);
-}
-
-// 1 / |q| for a quaternion whose squared norm is n2. A step's rotation keeps |q| = 1 to round-off,
-// where one Newton step of 1/sqrt from 1, (3 - n2) / 2, is exact to O((n2 - 1)^2) (below 1e-30)
-// and needs no square root or division; larger drift takes the exact path.
-inline Real InverseNorm(Real n2)
-{
-    return std::abs(n2 - 1.0) < 1e-8 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
 }
 
 // Isotropic rotation step, shared with FreeRotation.
@@ -137,42 +249,18 @@ inline Real BeginStepSphere(ParticleStore& p, std::size_t c, const Vec3& gravity
 Vec3 AngularVelocity(const ParticleStore& p, std::size_t c, const Vec3& L, const Quat& q)
 {
     if (Isotropic(p.inertia[c])) return L * p.invInertia[c][0];
-    return q * p.invInertia[c].cwiseProduct(q.conjugate() * L);
+    return AngularVelocityR(p, c, L, q.toRotationMatrix());
 }
 
 Vec3 KickedMomentum(const ParticleStore& p, std::size_t c, const Vec3& L0, Real h, const Quat& q)
 {
-    Vec3 L = L0 + h * p.torque[c];
-    const Real Mr = p.rollingMoment[c];
-    if (Mr > 0)
-    {
-        // Eq. 11 acts against the particle's own angular velocity. Taking at most the momentum
-        // along that direction makes it stop a rolling particle, never spin it backwards (and hold
-        // it at rest while the other torques are smaller than the rolling moment).
-        const Vec3 w = AngularVelocity(p, c, L, q);
-        const Real wn = w.norm();
-        if (wn > 0)
-        {
-            const Vec3 dir = w / wn;
-            const Real along = std::max(L.dot(dir), 0.0);
-            L -= std::min(h * Mr, along) * dir;
-        }
-    }
-    return L;
+    return KickedMomentumR(p, c, L0, h, q.toRotationMatrix());
 }
 
 Quat FreeRotation(const Quat& q0, const Vec3& L, const Vec3& I, Real dt)
 {
     if (Isotropic(I)) return RotateIsotropic(q0, L * (1.0 / I[0]), dt); // omega = L / I is constant
-    Quat q = q0;
-    Vec3 pi = q.conjugate() * L;
-    SubFlow(0, 0.5 * dt, I, q, pi);
-    SubFlow(1, 0.5 * dt, I, q, pi);
-    SubFlow(2, dt, I, q, pi);
-    SubFlow(1, 0.5 * dt, I, q, pi);
-    SubFlow(0, 0.5 * dt, I, q, pi);
-    const Real inv = InverseNorm(q.squaredNorm());
-    return Quat(q.w() * inv, q.x() * inv, q.y() * inv, q.z() * inv);
+    return BodyRotation(q0, L, I.cwiseInverse(), SymmetryAxis(I), dt);
 }
 
 Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std::vector<Vec3>& reference)
@@ -188,18 +276,26 @@ Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std
             continue;
         }
         const Vec3 a = (p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity;
-        // Kick dt/2 (the rolling limiter needs the orientation the torques were computed with).
+        const bool iso = Isotropic(p.inertia[c]);
+        // Kick dt/2 (the rolling limiter needs the orientation the torques were computed with; it
+        // only looks when there is a rolling moment, so the matrix is made only then).
         p.velocity[c] += h * a;
-        const Vec3 L = KickedMomentum(p, c, p.angularMomentum[c], h, p.orientation[c]);
+        const Vec3 L = p.rollingMoment[c] > 0 ? KickedMomentumR(p, c, p.angularMomentum[c], h,
+                                                                p.orientation[c].toRotationMatrix())
+                                              : Vec3(p.angularMomentum[c] + h * p.torque[c]);
         p.angularMomentum[c] = L;
         // Drift dt.
         p.position[c] += dt * p.velocity[c];
-        const Quat q = FreeRotation(p.orientation[c], L, p.inertia[c], dt);
+        const Quat q = iso ? RotateIsotropic(p.orientation[c], L * p.invInertia[c][0], dt)
+                           : BodyRotation(p.orientation[c], L, p.invInertia[c], p.symmetryAxis[c], dt);
         p.orientation[c] = q;
+        // One rotation matrix serves the predicted angular velocity and the sphere positions.
+        const Mat3 R = q.toRotationMatrix();
         // Contact velocities predicted to the end of the step with the last accelerations.
         p.contactVelocity[c] = p.velocity[c] + h * a;
-        p.contactAngularVelocity[c] = AngularVelocity(p, c, KickedMomentum(p, c, L, h, q), q);
-        worst = std::max(worst, p.UpdateClumpSpheres(c, reference));
+        const Vec3 Lk = KickedMomentumR(p, c, L, h, R);
+        p.contactAngularVelocity[c] = iso ? Vec3(Lk * p.invInertia[c][0]) : AngularVelocityR(p, c, Lk, R);
+        worst = std::max(worst, p.UpdateClumpSpheres(c, reference, R));
     }
     return worst;
 }
@@ -220,8 +316,10 @@ void EndStep(ParticleStore& p, const Vec3& gravity, Real h)
             continue;
         }
         p.velocity[c] += h * ((p.force[c] + p.externalForce[c]) * p.invMass[c] + gravity);
-        p.angularMomentum[c] = KickedMomentum(p, c, p.angularMomentum[c], h, p.orientation[c]);
-        p.angularVelocity[c] = AngularVelocity(p, c, p.angularMomentum[c], p.orientation[c]);
+        const Mat3 R = p.orientation[c].toRotationMatrix();
+        p.angularMomentum[c] = KickedMomentumR(p, c, p.angularMomentum[c], h, R);
+        p.angularVelocity[c] = Isotropic(p.inertia[c]) ? Vec3(p.angularMomentum[c] * p.invInertia[c][0])
+                                                       : AngularVelocityR(p, c, p.angularMomentum[c], R);
     }
 }
 

@@ -17,7 +17,26 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
     Require(x.allFinite() && v.allFinite() && w.allFinite(), "clump: position and velocities must be finite");
     const std::uint32_t c = static_cast<std::uint32_t>(ClumpCount());
     const Real m = rho * tpl.Mass().volume * s * s * s;
-    const Vec3 I = rho * tpl.Mass().principalMoments * std::pow(s, 5);
+    Vec3 I = rho * tpl.Mass().principalMoments * std::pow(s, 5);
+    // Moments equal but for the round-off of the template's integration and eigen-solve are made
+    // equal (a change below 1e-9 of them), so symmetric clumps are recognised as such.
+    int axis = -1;
+    auto close = [](Real a, Real b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
+    if (I[0] == I[1] && I[1] == I[2])
+        ; // isotropic already (a lone sphere)
+    else if (close(I[0], I[1]) && close(I[1], I[2]))
+        I.setConstant(I.sum() / 3.0);
+    else
+        for (int k = 0; k < 3; ++k)
+        {
+            const int a1 = (k + 1) % 3, b1 = (k + 2) % 3;
+            if (close(I[a1], I[b1]))
+            {
+                I[a1] = I[b1] = 0.5 * (I[a1] + I[b1]);
+                axis = k;
+                break;
+            }
+        }
     const Quat qn = q.normalized();
     position.push_back(x);
     orientation.push_back(qn);
@@ -42,6 +61,7 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
     sphereCount.push_back(static_cast<std::uint32_t>(tpl.BodySpheres().size()));
     centred.push_back(tpl.BodySpheres().size() == 1 && tpl.BodySpheres()[0].center.isZero(0));
     simple.push_back(centred.back() && I[0] == I[1] && I[1] == I[2]);
+    symmetryAxis.push_back(std::int8_t(axis));
     id.push_back(c);
     std::uint32_t slot = 0;
     for (const auto& bs : tpl.BodySpheres())
@@ -59,8 +79,13 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
 
 Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference)
 {
+    return UpdateClumpSpheres(c, reference,
+                              centred[c] ? Mat3::Identity() : orientation[c].toRotationMatrix());
+}
+
+Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R)
+{
     const std::uint32_t first = firstSphere[c], count = sphereCount[c];
-    const Mat3 R = centred[c] ? Mat3::Identity() : orientation[c].toRotationMatrix();
     Real worst = 0;
     for (std::uint32_t k = first; k < first + count; ++k)
     {

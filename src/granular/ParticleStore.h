@@ -53,7 +53,11 @@ struct ParticleStore
     std::vector<std::uint32_t> sphereCount;
     std::vector<std::uint8_t> centred; ///< 1: one sphere at the COM (no rotation needed for it)
     std::vector<std::uint8_t> simple;  ///< 1: centred and isotropic (the integrator's fast path)
-    std::vector<std::uint64_t> id;     ///< stable user-visible id
+    /// Body axis (0, 1, 2) about which the clump is rotationally symmetric (the other two principal
+    /// moments equal, as for a chain of spheres), or -1: such clumps turn by the exact free-body
+    /// solution instead of the splitting.
+    std::vector<std::int8_t> symmetryAxis;
+    std::vector<std::uint64_t> id; ///< stable user-visible id
 
     // --- spheres ---
     std::vector<Vec3> spherePosition;               ///< world centre, m (from the owner's pose)
@@ -77,6 +81,8 @@ struct ParticleStore
     /// Same for the spheres of clump c; returns the largest squared distance (m^2) of those spheres
     /// from `reference` (or 0 if it is empty).
     Real UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference);
+    /// The same with the clump's rotation matrix R (body to world) already at hand.
+    Real UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R);
 };
 
 } // namespace grit

@@ -43,7 +43,13 @@ Bed MakeBed(Real L)
     FillLattice(*b.soil, f);
     b.soil->SetContactModel(MakeBuiltinRegistry().Create("hertz_mindlin", {}));
     b.soil->SetTimeStepFraction(0.2);
-    b.soil->Step(std::size_t(0.35 / b.soil->TimeStep()));
+    // Settled: at most 1 uJ of kinetic energy per sphere left (a wheel on a bed still settling
+    // sinks on, and its mean force is not its weight), within 1 s.
+    const std::size_t chunk = std::size_t(0.05 / b.soil->TimeStep());
+    b.soil->Step(6 * chunk);
+    while (b.soil->Time() < 1.0 && b.soil->KineticEnergy() > 1e-6 * Real(b.soil->Particles().ClumpCount()))
+        b.soil->Step(chunk);
+    INFO("bed kinetic energy " << b.soil->KineticEnergy() << " J after " << b.soil->Time() << " s");
     const auto& P = b.soil->Particles();
     Real top = 0;
     for (std::size_t s = 0; s < P.SphereCount(); ++s)
@@ -74,18 +80,22 @@ TEST_CASE("The wheel resting on a small bed with the slider free carries its wei
     REQUIRE(rigid.Mass(rig.Wheel()) * 9.81 == Approx(980.33).epsilon(1e-4));
     Real sum = 0;
     int n = 0;
-    const int steps = int(0.4 / bed.soil->TimeStep());
+    // The wheel bounces on the soil at about 10 Hz while it decays; a window mean is off by
+    // m dv / T (dv the change of vertical speed across it), so the window spans 0.3 ... 0.6 s.
+    const int steps = int(0.6 / bed.soil->TimeStep());
     for (int k = 0; k < steps; ++k)
     {
         rig.Step();
-        if (k > steps * 3 / 4)
+        if (k > steps / 2)
         {
             sum += rig.Last().verticalForce;
             ++n;
         }
     }
     const Real mean = sum / n;
-    INFO("sinkage below the first surface: " << bed.surface - rig.Last().lowestPoint << " m");
+    INFO("sinkage below the first surface: " << bed.surface - rig.Last().lowestPoint << " m, mean " << mean
+                                             << " N, bed kinetic energy " << bed.soil->KineticEnergy()
+                                             << " J");
     CHECK(mean == Approx(980.33).epsilon(0.01));
     CHECK(std::abs(rig.Last().netTraction) < 0.05 * 980.33);
 }

@@ -49,7 +49,10 @@ TEST_CASE("Energy error of the free rotation shrinks as dt^2 (second order)", "[
         GranularWorld w(ws);
         const MaterialId m = w.Materials().Add(Elastic("m", 1e8, 0.25, 2500));
         w.Materials().SetPair(m, m, Pair(0.5));
-        const TemplateId t = w.AddTemplate(MakeSphereChainTemplate("pair", 2, 0.01, 0.3747));
+        // An asymmetric clump: symmetric ones turn by the exact solution (next test).
+        const TemplateId t = w.AddTemplate(ClumpTemplate("tri", {{Vec3(0, 0, 0), 0.01},
+                                                                 {Vec3(0.012, 0.004, -0.002), 0.008},
+                                                                 {Vec3(-0.003, 0.011, 0.006), 0.006}}));
         w.AddClump(t, Vec3::Zero(), Quat::Identity(), 1, m, Vec3::Zero(), Vec3(20, 5, 1));
         w.SetContactModel(HertzMindlin());
         w.SetTimeStep(dt);
@@ -66,4 +69,61 @@ TEST_CASE("Energy error of the free rotation shrinks as dt^2 (second order)", "[
     const Real e1 = run(2e-3), e2 = run(1e-3);
     CHECK(e1 > 0);
     CHECK(e1 / e2 == Approx(4.0).epsilon(0.25));
+}
+
+namespace
+{
+// Reference orientation of a torque-free body: classical RK4 on dq/dt = 1/2 (0, omega) q with
+// omega = R diag(1/I) R^T L and fixed world L, at a step far below the world's.
+Quat ReferenceOrientation(Quat q, const Vec3& L, const Vec3& I, Real T, int steps)
+{
+    const Real h = T / steps;
+    auto rate = [&](const Eigen::Vector4d& y)
+    {
+        const Quat qq(y[0], y[1], y[2], y[3]);
+        const Mat3 R = qq.normalized().toRotationMatrix();
+        const Vec3 w = R * I.cwiseInverse().cwiseProduct(R.transpose() * L);
+        const Quat d = Quat(0, w.x(), w.y(), w.z()) * qq;
+        return Eigen::Vector4d(0.5 * d.w(), 0.5 * d.x(), 0.5 * d.y(), 0.5 * d.z());
+    };
+    Eigen::Vector4d y(q.w(), q.x(), q.y(), q.z());
+    for (int k = 0; k < steps; ++k)
+    {
+        const Eigen::Vector4d k1 = rate(y), k2 = rate(y + 0.5 * h * k1), k3 = rate(y + 0.5 * h * k2),
+                              k4 = rate(y + h * k3);
+        y += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    return Quat(y[0], y[1], y[2], y[3]).normalized();
+}
+} // namespace
+
+TEST_CASE("A symmetric clump (sphere chain) turns by the exact free-body solution at any step",
+          "[clump][integrator]")
+{
+    const Real dt = GENERATE(1e-3, 5e-3);
+    WorldSettings ws;
+    ws.gravity = Vec3::Zero();
+    GranularWorld w(ws);
+    const MaterialId m = w.Materials().Add(Elastic("m", 1e8, 0.25, 2500));
+    w.Materials().SetPair(m, m, Pair(0.5));
+    const TemplateId t = w.AddTemplate(MakeSphereChainTemplate("pair", 2, 0.01, 0.3747));
+    const Quat q0(Eigen::AngleAxis<Real>(0.7, Vec3(1, -2, 0.5).normalized()));
+    w.AddClump(t, Vec3::Zero(), q0, 1, m, Vec3::Zero(), Vec3(20, 5, 1));
+    w.SetContactModel(HertzMindlin());
+    w.SetTimeStep(dt);
+    const ParticleStore& P = w.Particles();
+    REQUIRE(P.symmetryAxis[0] >= 0); // the chain's two transverse moments are recognised as equal
+    const Vec3 L = P.angularMomentum[0], I = P.inertia[0];
+    const Real E0 = 0.5 * L.dot(P.angularVelocity[0]);
+    const int steps = int(std::lround(0.5 / dt));
+    w.Step(std::size_t(steps));
+    const Quat ref = ReferenceOrientation(q0, L, I, steps * dt, 200000);
+    INFO("dt = " << dt);
+    // The same orientation as the fine reference after 0.5 s (about 1.5 turns), whatever the step:
+    // no splitting error. The rotation angle between them is 2 asin |vec(ref^-1 q)|.
+    const Real angle = 2.0 * std::asin(std::min(1.0, (ref.conjugate() * P.orientation[0]).vec().norm()));
+    INFO("angle = " << angle);
+    CHECK(angle < 1e-8);
+    CHECK(std::abs(0.5 * L.dot(P.angularVelocity[0]) - E0) < 1e-12 * E0);
+    CHECK((P.angularMomentum[0] - L).norm() < 1e-13 * L.norm());
 }
