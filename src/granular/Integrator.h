@@ -4,7 +4,8 @@
 // Rotation: the world angular momentum L is kicked like v; the drift rotates the body as a free rigid
 // body over dt by the symmetric splitting of Dullweber, Leimkuhler & McLachlan (J. Chem. Phys. 107,
 // 1997): exact rotations about body axes x (dt/2), y (dt/2), z (dt), y (dt/2), x (dt/2). It keeps
-// L exactly in free flight and is time-reversible (second order). Spheres rotate in one exact step.
+// L exactly in free flight and is time-reversible (second order). Spheres rotate in one exact step,
+// and clumps symmetric about a body axis (sphere chains) by the exact free-body solution.
 // Velocity-dependent contact terms (damping, tangential spring increments) at step n+1 see the
 // predicted velocity v* = v(n+1/2) + dt/2 a(n), which differs from v(n+1) by O(dt^2) instead of the
 // O(dt) of v(n+1/2) alone; this keeps strongly damped contacts (e = 0.1) on their nominal restitution.
