@@ -25,3 +25,9 @@ PY
 again=$("${sweep[@]}")
 echo "$again"
 [ "$(echo "$again" | grep -c 'done before')" -eq 4 ]
+# A narrower sweep into the same folder keeps the other cases' rows in the table.
+"$src/tools/sweep" "$src/tests/data/tiny_rig.yaml" --materials 1311 --slips 0.1 -o "$work/out" \
+  --set "variables.bed_dir=$work/beds" --grit "$grit" >/dev/null
+[ "$(tail -n +2 "$work/out/summary.csv" | wc -l)" -eq 4 ]
+head -2 "$work/out/summary.csv" | tail -1 | grep -q '^1311,0.1,'
+echo "narrower sweep keeps all 4 rows"
