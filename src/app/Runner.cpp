@@ -227,6 +227,16 @@ RunOutcome RunScene(const RunOptions& opt)
     out.steps = sim.StepCount();
     out.stateHash = sim.Soil().StateHash();
     result->SetAttribute("wall_time_s", out.wallSeconds);
+    // Where the soil's time went in this process (a resumed run counts from its resume), and how
+    // often the neighbour lists were rebuilt over the whole run: the first things to read when a
+    // scene runs slower than the benchmarks suggest.
+    const GranularWorld::PhaseTimes& phases = sim.Soil().Times();
+    result->SetAttribute("neighbour_rebuilds", Real(sim.Soil().RebuildCount()));
+    result->SetAttribute("phase_integrate_s", phases.integrate);
+    result->SetAttribute("phase_rebuild_s", phases.rebuild);
+    result->SetAttribute("phase_pairs_s", phases.pairs);
+    result->SetAttribute("phase_walls_s", phases.walls);
+    result->SetAttribute("phase_reduce_s", phases.reduce);
     result->SetAttribute("status", std::string("finished"));
     result->Flush();
     return out;

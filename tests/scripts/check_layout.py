@@ -26,6 +26,14 @@ def main():
                 fail("root attribute '%s' missing" % a)
         if f.attrs["status"].decode() != "finished":
             fail("status is %r" % f.attrs["status"])
+        # A finished run says where the soil's time went and how often its lists were rebuilt.
+        phases = ["phase_integrate_s", "phase_rebuild_s", "phase_pairs_s", "phase_walls_s", "phase_reduce_s"]
+        for a in ["wall_time_s", "neighbour_rebuilds"] + phases:
+            if a not in f.attrs:
+                fail("root attribute '%s' missing" % a)
+        if not (f.attrs["neighbour_rebuilds"] >= 1 and all(f.attrs[a] >= 0 for a in phases)
+                and sum(f.attrs[a] for a in phases) <= f.attrs["wall_time_s"]):
+            fail("phase times or rebuild count out of range")
         if not f.attrs["scene"].decode().startswith("grit: 1"):
             fail("the scene attribute does not hold the resolved scene")
         ts = f["timeseries"]
