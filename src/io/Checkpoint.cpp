@@ -15,6 +15,10 @@ void WriteReals(hid_t g, const std::string& name, const std::vector<Real>& v)
     h5::Write(g, name, v.data(), {hsize_t(v.size())});
 }
 
+// Bumped whenever what a checkpoint holds changes, so an old file is refused by name instead of
+// failing on a size. 1: up to the third session (11 reals per wall-contact result, no attribute);
+// 2: 7 reals per wall-contact result.
+constexpr long long kCheckpointFormat = 2;
 constexpr int kResultReals = 7;    // force, torqueI, rollI (wall contacts)
 constexpr int kGeometryReals = 10; // overlap, normal, point, velocity
 
@@ -99,6 +103,7 @@ void WriteCheckpoint(const std::string& path, const CheckpointData& d)
         h5::SetAttr(root, "scene", d.sceneText);
         h5::SetAttr(root, "result", d.resultPath);
         h5::SetAttr(root, "records", (long long)d.records);
+        h5::SetAttr(root, "format", kCheckpointFormat);
         const GranularWorld::Checkpoint& w = d.world;
         h5::Handle g = h5::Group(root, "granular");
         h5::SetAttr(g.Id(), "time", w.time);
@@ -135,6 +140,11 @@ CheckpointData ReadCheckpoint(const std::string& path)
     h5::File f(path, h5::Mode::ReadOnly);
     const hid_t root = f.Id();
     Require(h5::Exists(root, "granular"), "'", path, "' is not a grit checkpoint (no /granular group)");
+    const long long format = h5::HasAttr(root, "format") ? h5::GetAttrInt(root, "format") : 1;
+    Require(format == kCheckpointFormat, "checkpoint '", path, "' has format ", format,
+            ", this grit reads format ", kCheckpointFormat, " (the file was written by ",
+            format < kCheckpointFormat ? "an older" : "a newer",
+            " grit): run the case again from the start, without --resume");
     CheckpointData d;
     d.sceneText = h5::GetAttrString(root, "scene");
     d.resultPath = h5::GetAttrString(root, "result");

@@ -152,6 +152,29 @@ TEST_CASE("A resume with a different scene is refused", "[app][checkpoint]")
     CHECK(RunScene(again).exitCode == 0);
 }
 
+TEST_CASE("A checkpoint of another format is refused by name, not by a size", "[app][checkpoint]")
+{
+    const auto dir = ScratchDir("resume-format");
+    RunOptions o;
+    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    o.interruptAfter = 10;
+    const RunOutcome r = RunScene(o);
+    REQUIRE(r.interrupted);
+    {
+        // What a checkpoint of the first format looks like: no format attribute at all.
+        h5::File f(r.checkpointPath, h5::Mode::ReadWrite);
+        REQUIRE(h5::HasAttr(f.Id(), "format"));
+        H5Adelete(f.Id(), "format");
+    }
+    RunOptions again = o;
+    again.interruptAfter = 0;
+    again.resume = r.checkpointPath;
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("has format 1, this grit reads format 2") &&
+                                           Catch::Contains("written by an older grit"));
+}
+
 TEST_CASE("A run can end by wheel travel instead of time", "[app]")
 {
     const auto dir = ScratchDir("travel");
