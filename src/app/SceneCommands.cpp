@@ -180,8 +180,14 @@ int BedMain(int argc, char** argv)
                            SetThreadCount(s.solver.threads);
                        if (std::filesystem::exists(s.bed->file) && !a.force)
                        {
+                           // An existing file is only this scene's bed if it was built from the same
+                           // 'bed' section; another one is refused here as it would be by `grit run`.
+                           const SavedBed old = LoadBed(s.bed->file);
+                           Require(old.section == s.bed->sectionText, s.file, ": bed.file: '", s.bed->file,
+                                   "' was built from a different 'bed' section; delete it, point bed.file "
+                                   "elsewhere, or rebuild it with --force");
                            std::printf("bed %s exists: %s (use --force to rebuild)\n", s.bed->file.c_str(),
-                                       DescribeBed(LoadBed(s.bed->file)).c_str());
+                                       DescribeBed(old).c_str());
                            return kExitOk;
                        }
                        const SavedBed b =

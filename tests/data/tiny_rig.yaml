@@ -1,16 +1,19 @@
 # A tiny wheel rig for testing tools/sweep (not physics): takes variables.material and
-# variables.slip like the real rigs, on a 0.5 m bin of single spheres, 4 cm of wheel travel.
+# variables.slip (and variables.bed_seed) like the real rigs, on a 0.5 m bin of single spheres,
+# 4 cm of wheel travel.
 grit: 1
 include: ../../scenes/materials/gemm.yaml
 variables:
   material: "1311"
   slip: "0.2"
   bed_dir: beds
+  bed_seed: "1"
 templates:
   sphere: {spheres: [[0, 0, 0, 0.0095]]}
 contact_model: {name: auto}
 bed:
-  file: ${bed_dir}/tiny_gemm${material}.h5
+  file: ${bed_dir}/tiny_gemm${material}_s${bed_seed}.h5
+  seed: "${bed_seed}"
   box: {lo: [-0.25, -0.12, 0.0], hi: [0.25, 0.12, 0.3]}
   wall_material: gemm${material}_geometry
   template: sphere

@@ -7,7 +7,7 @@ rm -rf "$work"; mkdir -p "$work"
 sweep=("$src/tools/sweep" "$src/tests/data/tiny_rig.yaml" --materials 1311,1308 --slips 0.1,0.4 -j 2
        -o "$work/out" --set "variables.bed_dir=$work/beds" --grit "$grit")
 "${sweep[@]}"
-[ -f "$work/beds/tiny_gemm1311.h5" ] && [ -f "$work/beds/tiny_gemm1308.h5" ]
+[ -f "$work/beds/tiny_gemm1311_s1.h5" ] && [ -f "$work/beds/tiny_gemm1308_s1.h5" ]
 /usr/bin/python3 - "$work/out/summary.csv" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
@@ -31,3 +31,32 @@ echo "$again"
 [ "$(tail -n +2 "$work/out/summary.csv" | wc -l)" -eq 4 ]
 head -2 "$work/out/summary.csv" | tail -1 | grep -q '^1311,0.1,'
 echo "narrower sweep keeps all 4 rows"
+# Repeats on two bed seeds: one bed per seed, a row per case in cases.csv, and the summary's mean
+# and standard error taken across the seeds.
+"$src/tools/sweep" "$src/tests/data/tiny_rig.yaml" --materials 1311 --slips 0.4 --seeds 1,2 -j 2 \
+  -o "$work/seeds" --set "variables.bed_dir=$work/beds" --grit "$grit" >/dev/null
+[ -f "$work/beds/tiny_gemm1311_s2.h5" ]
+/usr/bin/python3 - "$work/seeds" <<'PY'
+import csv, os, sys
+d = sys.argv[1]
+cases = list(csv.DictReader(open(os.path.join(d, "cases.csv"))))
+rows = list(csv.DictReader(open(os.path.join(d, "summary.csv"))))
+assert sorted(c["bed_seed"] for c in cases) == ["1", "2"], cases
+assert len(rows) == 1 and rows[0]["seeds"] == "2", rows
+a, b = (float(c["net_traction_N"]) for c in cases)
+assert a != b, "two seeds gave the same bed"
+assert abs(float(rows[0]["net_traction_N"]) - (a + b) / 2) < 1e-9 * abs(a + b)
+assert abs(float(rows[0]["net_traction_sem_N"]) - abs(a - b) / 2) < 1e-9 * abs(a - b)
+assert abs(float(rows[0]["wall_time_s"]) - sum(float(c["wall_time_s"]) for c in cases)) < 1e-6
+print("seed repeats: mean and standard error across 2 seeds")
+PY
+# A scene whose bed file does not depend on the seed cannot be repeated on seeds: a clear error.
+sed 's/_s\${bed_seed}//' "$src/tests/data/tiny_rig.yaml" > "$src/tests/data/.tiny_rig_fixed_bed.yaml.tmp"
+mv "$src/tests/data/.tiny_rig_fixed_bed.yaml.tmp" "$work/fixed_bed.yaml"
+sed -i "s#include: ../../scenes#include: $src/scenes#; s#mesh: ../../meshes#mesh: $src/meshes#" "$work/fixed_bed.yaml"
+if "$src/tools/sweep" "$work/fixed_bed.yaml" --materials 1311 --slips 0.4 --seeds 1,2 -o "$work/fixed" \
+     --set "variables.bed_dir=$work/beds_fixed" --grit "$grit" > "$work/fixed.txt" 2>&1; then
+  echo "a seed sweep of a scene with one bed file should fail"; exit 1
+fi
+grep -q 'must contain ${bed_seed}' "$work/fixed.txt"
+echo "seed sweep of a fixed bed file refused"
