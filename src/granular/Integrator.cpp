@@ -40,10 +40,28 @@ inline Real InverseNorm(Real n2)
     return std::abs(n2 - 1.0) < 1e-8 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
 }
 
+// q / |q| by InverseNorm.
+inline Quat Normalised(const Quat& q)
+{
+    const Real inv = InverseNorm(q.squaredNorm());
+    return Quat(q.w() * inv, q.x() * inv, q.y() * inv, q.z() * inv);
+}
+
+// q <- q (c, s e_K): the product with a rotation about body axis K written out (8 products, not 16).
+template <int K> inline Quat TimesAxisRotation(const Quat& q, Real c, Real s)
+{
+    constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
+    Vec3 v = q.vec();
+    const Real vk = v[K], va = v[a], vb = v[b];
+    v[K] = vk * c + q.w() * s;
+    v[a] = va * c + vb * s;
+    v[b] = vb * c - va * s;
+    return Quat(q.w() * c - vk * s, v.x(), v.y(), v.z());
+}
+
 // One exact sub-flow about body axis K over time h: the body turns by theta = h pi_K / I_K, and the
 // body-frame momentum pi turns the other way. One half-angle sine and cosine serve both. K is a
-// template argument so the axis bookkeeping folds away, and the quaternion product with a rotation
-// about one axis is written out (8 products instead of 16).
+// template argument so the axis bookkeeping folds away.
 template <int K> inline void SubFlow(Real h, const Vec3& invI, Quat& q, Vec3& pi)
 {
     const Real theta = h * pi[K] * invI[K];
@@ -54,14 +72,7 @@ template <int K> inline void SubFlow(Real h, const Vec3& invI, Quat& q, Vec3& pi
     const Real pa = pi[a], pb = pi[b];
     pi[a] = c * pa + s * pb;
     pi[b] = -s * pa + c * pb;
-    // q <- q (ch, sh e_K).
-    const Real w = q.w();
-    Vec3 v = q.vec();
-    const Real vk = v[K], va = v[a], vb = v[b];
-    v[K] = vk * ch + w * sh;
-    v[a] = va * ch + vb * sh;
-    v[b] = vb * ch - va * sh;
-    q = Quat(w * ch - vk * sh, v.x(), v.y(), v.z());
+    q = TimesAxisRotation<K>(q, ch, sh);
 }
 
 // Angular velocity omega = R diag(1/I) R^T L (rad/s) with the clump's rotation matrix R at hand.
@@ -94,18 +105,6 @@ inline Vec3 KickedMomentumR(const ParticleStore& p, std::size_t c, const Vec3& L
 
 inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt);
 
-// q <- q (c, s e_K): the product with a rotation about body axis K written out.
-template <int K> inline Quat TimesAxisRotation(const Quat& q, Real c, Real s)
-{
-    constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
-    Vec3 v = q.vec();
-    const Real vk = v[K], va = v[a], vb = v[b];
-    v[K] = vk * c + q.w() * s;
-    v[a] = va * c + vb * s;
-    v[b] = vb * c - va * s;
-    return Quat(q.w() * c - vk * s, v.x(), v.y(), v.z());
-}
-
 // Exact free rotation over dt of a body symmetric about body axis K (the other two moments equal,
 // I_p): R(t) = exp(t [L / I_p]x) R0 exp(t [beta e_K]x) with beta = (1/I_K - 1/I_p) pi_K and
 // pi_K = (R0^T L)_K, which is conserved (Landau & Lifshitz, Mechanics, Sec. 33). Both factors are
@@ -115,19 +114,10 @@ template <int K> inline Quat AxisymmetricRotation(const Quat& q0, const Vec3& L,
     constexpr int a = (K + 1) % 3;
     const Real piK = (q0.conjugate() * L)[K];
     const Quat q1 = RotateIsotropic(q0, L * invI[a], dt); // the precession about L
-    // The spin about the body axis, by the small-angle series of RotateIsotropic.
-    const Real half = 0.5 * (invI[K] - invI[a]) * piK * dt, x2 = half * half;
+    // The spin about the body axis.
     Real sh, ch;
-    if (x2 < 1e-6)
-    {
-        ch = 1.0 - 0.5 * x2 + x2 * x2 * k24th;
-        sh = half * (1.0 - x2 * kSixth + x2 * x2 * k120th);
-    }
-    else
-        SinCos(half, sh, ch);
-    const Quat q = TimesAxisRotation<K>(q1, ch, sh);
-    const Real inv = InverseNorm(q.squaredNorm());
-    return Quat(q.w() * inv, q.x() * inv, q.y() * inv, q.z() * inv);
+    SinCos(0.5 * (invI[K] - invI[a]) * piK * dt, sh, ch);
+    return Normalised(TimesAxisRotation<K>(q1, ch, sh));
 }
 
 // FreeRotation for a non-isotropic body with 1/I at hand.
@@ -140,8 +130,7 @@ inline Quat SplitRotation(const Quat& q0, const Vec3& L, const Vec3& invI, Real 
     SubFlow<2>(dt, invI, q, pi);
     SubFlow<1>(0.5 * dt, invI, q, pi);
     SubFlow<0>(0.5 * dt, invI, q, pi);
-    const Real inv = InverseNorm(q.squaredNorm());
-    return Quat(q.w() * inv, q.x() * inv, q.y() * inv, q.z() * inv);
+    return Normalised(q);
 }
 
 // The rotation step of a non-isotropic body: symmetric about `axis` (0-2) or general (-1).
@@ -213,8 +202,7 @@ inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt)
     const Real rx = dw * qx + dx * qw + dy * qz - dz * qy;
     const Real ry = dw * qy - dx * qz + dy * qw + dz * qx;
     const Real rz = dw * qz + dx * qy - dy * qx + dz * qw;
-    const Real inv = InverseNorm(rw * rw + rx * rx + ry * ry + rz * rz);
-    return Quat(rw * inv, rx * inv, ry * inv, rz * inv);
+    return Normalised(Quat(rw, rx, ry, rz));
 }
 
 // BeginStep for a lone isotropic sphere at its COM: the same operations as the general path, with
