@@ -20,22 +20,14 @@ constexpr Real kFar = -1e300;        // overlap reported for pairs far out of ra
 constexpr int kMaxHistory = 8;       // history Reals per contact a model may keep
 constexpr std::size_t kPrefetch = 8; // how far ahead scattered records are prefetched
 
-// Asks for every 64-byte cache line a record of type T spans (records need not be line-aligned).
-template <class T> inline void PrefetchRecord(const T* p)
+// Asks for every 64-byte cache line a record of type T spans (records need not be line-aligned);
+// kWrite = 1 fetches them for a write that follows.
+template <int kWrite = 0, class T> inline void PrefetchRecord(const T* p)
 {
     const char* c = reinterpret_cast<const char*>(p);
     for (std::size_t off = 0; off < sizeof(T); off += 64)
-        __builtin_prefetch(c + off);
-    __builtin_prefetch(c + sizeof(T) - 1); // the last line of a record that starts mid-line
-}
-
-// The same for a record about to be written: its lines are fetched for ownership.
-template <class T> inline void PrefetchForWrite(T* p)
-{
-    char* c = reinterpret_cast<char*>(p);
-    for (std::size_t off = 0; off < sizeof(T); off += 64)
-        __builtin_prefetch(c + off, 1);
-    __builtin_prefetch(c + sizeof(T) - 1, 1);
+        __builtin_prefetch(c + off, kWrite);
+    __builtin_prefetch(c + sizeof(T) - 1, kWrite); // the last line of a record that starts mid-line
 }
 } // namespace
 
@@ -510,7 +502,7 @@ template <int kHistory> void GranularWorld::PairForces()
                         history[m * H + h] = from[h];
                     // Its j-share is written after the model call, to a scattered place: fetch
                     // that line for writing now, so the store does not wait for it then.
-                    PrefetchForWrite(&mPairResult[mPairSlot[k]]);
+                    PrefetchRecord<1>(&mPairResult[mPairSlot[k]]);
                     index[m++] = std::uint32_t(k);
                 }
                 ContactBatch batch = ch.Batch(m, mDt, mMaterials.AllPairs().data());
