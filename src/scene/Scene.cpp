@@ -321,6 +321,8 @@ void ReadWheel(const SceneReader& root, Scene& s)
         w.inertiaFrom = "mesh"; // a density means the mesh's own solid
     w.startX = r.Number("start_x", Range::Any(), "m");
     w.clearance = r.Number("clearance", Range::Any(), "m");
+    if (r.Has("clearance_from"))
+        w.clearGrains = r.Choice("clearance_from", {"surface", "grains"}) == "grains";
     w.maxMotorTorque = r.Number("max_motor_torque", Range::Positive(), "N m", 1e5);
     const SceneReader d = r.Map("driver");
     w.driver = d.String("name");

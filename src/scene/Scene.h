@@ -86,7 +86,8 @@ struct WheelSpec
     std::string inertiaFrom = "cylinder"; ///< "cylinder" (solid, radius x width), "mesh", or "given"
     Real startX = 0;                      ///< wheel centre x at t = 0, m
     Real clearance = 0;                   ///< lowest point above the bed surface at t = 0, m
-    Real maxMotorTorque = 1e5;            ///< N m
+    bool clearGrains = false;  ///< clearance from the highest grain under the wheel, not the mean surface
+    Real maxMotorTorque = 1e5; ///< N m
     std::string driver, driverWhere;
     std::vector<std::pair<std::string, std::string>> driverSettings;
 };

@@ -8,11 +8,34 @@
 #include "scene/BedFactory.h"
 #include "scene/SceneBuild.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 
 namespace grit
 {
+namespace
+{
+
+/// The lowest axle height (m) at which a wheel of radius R and width W centred at `start` touches
+/// no sphere: every sphere within the wheel's width must be R + r from the axle in the x-z plane.
+/// Placing the wheel by the bed's mean surface instead buries it in the grains that stand above
+/// it, and their overlap shoots them out at the first step.
+Real ClearAxleHeight(const ParticleStore& P, const Vec3& start, Real R, Real W)
+{
+    Real z = -1e300;
+    for (std::size_t s = 0; s < P.SphereCount(); ++s)
+    {
+        const Vec3& x = P.spherePosition[s];
+        const Real r = P.sphereRadius[s], dx = x.x() - start.x();
+        if (std::abs(x.y() - start.y()) > 0.5 * W + r || std::abs(dx) >= R + r) continue;
+        z = std::max(z, x.z() + std::sqrt((R + r) * (R + r) - dx * dx));
+    }
+    return z;
+}
+
+} // namespace
 
 Simulation::Simulation(const Scene& scene, const std::function<void(const std::string&)>& progress)
     : mScene(scene), mSoil(std::make_unique<GranularWorld>(MakeWorldSettings(scene)))
@@ -73,6 +96,10 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
         if (ws.inertiaFrom == "given") rs.inertia = ws.inertia;
         rs.start = Vec3(ws.startX, 0.5 * (mScene.bed->lo.y() + mScene.bed->hi.y()),
                         mSurface + ws.radius + ws.clearance);
+        if (ws.clearGrains)
+            rs.start.z() =
+                std::max(rs.start.z(),
+                         ClearAxleHeight(mSoil->Particles(), rs.start, ws.radius, ws.width) + ws.clearance);
         std::map<std::string, std::string> values(ws.driverSettings.begin(), ws.driverSettings.end());
         auto driver = MakeBuiltinDriverRegistry().Create(
             ws.driver, PluginSettings(ws.driverWhere + ": wheel.driver.settings", values));
