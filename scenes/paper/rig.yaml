@@ -17,6 +17,8 @@ include: ../materials/gemm.yaml
 variables:
   material: "1311"
   slip: "0.2"
+  bed_step: "0.2"           # bed building's step, of the Rayleigh step: 0.1 for e^p = 0.15 (1301, 1105),
+                            # whose strongly damped contacts are unstable at 0.2 (docs/granular.md)
 templates:
   gemm_pair: {chain: {count: 2, radius: 0.0095, overlap: 0.3747}}
 distributions:
@@ -37,6 +39,7 @@ bed:
   block_settle_time: 0.5    # s per layer
   max_settle_time: 3.0      # s for the tiled bed
   kinetic_energy: 0.5       # J over about 1e5 clumps
+  time_step_fraction: "${bed_step}"
   seed: 1
 wheel:
   mesh: ../../meshes/wheel_smooth.obj

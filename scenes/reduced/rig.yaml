@@ -24,6 +24,8 @@ variables:
   window_hi: "0.25"
   time_step: "2.07e-5"      # s: the paper's (5 % of the Rayleigh step)
   bed_seed: "1"             # random seed of the bed's packing: repeats on other seeds measure scatter
+  bed_step: "0.2"           # bed building's step, of the Rayleigh step: 0.1 for e^p = 0.15 (1301, 1105),
+                            # whose strongly damped contacts are unstable at 0.2 (docs/granular.md)
 templates:
   gemm_pair: {chain: {count: 2, radius: 0.0095, overlap: 0.3747}}
 distributions:
@@ -42,6 +44,7 @@ bed:
   block_settle_time: 0.5
   max_settle_time: 2.0
   kinetic_energy: 0.1       # J over about 13 000 clumps
+  time_step_fraction: "${bed_step}"
   seed: "${bed_seed}"
 wheel:
   mesh: ../../meshes/wheel_smooth.obj

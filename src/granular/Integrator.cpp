@@ -149,15 +149,6 @@ inline Quat BodyRotation(const Quat& q0, const Vec3& L, const Vec3& invI, int ax
     }
 }
 
-// Which body axis the moments I are symmetric about (exactly equal other two), or -1.
-inline int SymmetryAxis(const Vec3& I)
-{
-    if (I[1] == I[2]) return 0;
-    if (I[0] == I[2]) return 1;
-    if (I[0] == I[1]) return 2;
-    return -1;
-}
-
 bool Isotropic(const Vec3& I)
 {
     return I[0] == I[1] && I[1] == I[2];

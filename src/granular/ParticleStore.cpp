@@ -20,7 +20,6 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
     Vec3 I = rho * tpl.Mass().principalMoments * std::pow(s, 5);
     // Moments equal but for the round-off of the template's integration and eigen-solve are made
     // equal (a change below 1e-9 of them), so symmetric clumps are recognised as such.
-    int axis = -1;
     auto close = [](Real a, Real b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
     if (I[0] == I[1] && I[1] == I[2])
         ; // isotropic already (a lone sphere)
@@ -33,10 +32,10 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
             if (close(I[a1], I[b1]))
             {
                 I[a1] = I[b1] = 0.5 * (I[a1] + I[b1]);
-                axis = k;
                 break;
             }
         }
+    const int axis = I[0] == I[1] && I[1] == I[2] ? -1 : SymmetryAxis(I);
     const Quat qn = q.normalized();
     position.push_back(x);
     orientation.push_back(qn);

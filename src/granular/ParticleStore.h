@@ -85,4 +85,14 @@ struct ParticleStore
     Real UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R);
 };
 
+/// Which body axis (0, 1, 2) principal moments I (kg m^2) are symmetric about (the other two exactly
+/// equal), or -1. An isotropic I gives 0: test for isotropy first where it matters.
+inline int SymmetryAxis(const Vec3& I)
+{
+    if (I[1] == I[2]) return 0;
+    if (I[0] == I[2]) return 1;
+    if (I[0] == I[1]) return 2;
+    return -1;
+}
+
 } // namespace grit

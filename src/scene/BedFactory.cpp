@@ -14,13 +14,39 @@ namespace grit
 
 namespace
 {
+// Potential energy of the clumps in the world's gravity, J (zero at the origin).
+Real PotentialEnergy(const GranularWorld& w)
+{
+    const ParticleStore& p = w.Particles();
+    Real e = 0;
+    for (std::size_t c = 0; c < p.ClumpCount(); ++c)
+        e -= p.mass[c] * w.Settings().gravity.dot(p.position[c]);
+    return e;
+}
+
 // Settles `w` for at most `maxTime` (s), stopping once its kinetic energy is below `energy` (J);
-// returns true when it got there.
-bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what,
+// returns true when it got there. Settling grains can only gain the kinetic energy gravity gives
+// them (plus what their contacts held at the start), so kinetic energy beyond that is an unstable
+// step, reported against the scene file `file` instead of saving an exploded bed.
+bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what, const std::string& file,
             const std::function<void(const std::string&)>& progress)
 {
     const std::size_t chunk = std::max<std::size_t>(1, std::size_t(0.01 / w.TimeStep()));
     const std::size_t total = std::size_t(std::ceil(maxTime / w.TimeStep()));
+    const Real start = w.KineticEnergy() + PotentialEnergy(w);
+    // Room for the elastic energy of the contacts at the start: every clump falling by its
+    // smallest sphere's radius, far above what a packing stores and far below an explosion.
+    Real slack = 0;
+    {
+        const ParticleStore& p = w.Particles();
+        for (std::size_t c = 0; c < p.ClumpCount(); ++c)
+        {
+            Real r = 1e300;
+            for (std::uint32_t k = p.firstSphere[c]; k < p.firstSphere[c] + p.sphereCount[c]; ++k)
+                r = std::min(r, p.sphereRadius[k]);
+            slack += p.mass[c] * w.Settings().gravity.norm() * r;
+        }
+    }
     for (std::size_t done = 0; done < total;)
     {
         const std::size_t n = std::min(chunk, total - done);
@@ -34,6 +60,14 @@ bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what
                           what.c_str(), Real(done) * w.TimeStep(), ke, energy);
             progress(line);
         }
+        const Real gained = start - PotentialEnergy(w);
+        if (ke > gained + slack)
+            Fail(file, ": bed: ", what, ": kinetic energy ", ke, " J at t = ", Real(done) * w.TimeStep(),
+                 " s exceeds the ", gained + slack,
+                 " J that gravity has given the grains: the time step is unstable for these contacts (strong "
+                 "damping, i.e. a low restitution, lowers the stable step); bed.time_step_fraction must be "
+                 "smaller than its ",
+                 w.TimeStep() / w.RayleighTimeStep(), " (a fraction of the Rayleigh step, e.g. 0.1)");
         if (energy > 0 && ke < energy) return true;
     }
     return false;
@@ -123,13 +157,14 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
             progress("bed: layer " + std::to_string(layer + 1) + " of " + std::to_string(b.layers) + ": " +
                      std::to_string(placed) + " clumps in a block " + std::to_string(blockLength) +
                      " m long");
-        if (layer + 1 < b.layers || b.blocks > 1) Settle(block, b.blockSettleTime, 0, "bed block", progress);
+        if (layer + 1 < b.layers || b.blocks > 1)
+            Settle(block, b.blockSettleTime, 0, "bed block", s.file, progress);
         const ParticleStore& p = block.Particles();
         for (std::size_t k = 0; k < p.SphereCount(); ++k)
             floor = std::max(floor, p.spherePosition[k].z() + p.sphereRadius[k]);
     }
     if (b.blocks == 1) // no tiling: the block is the bed, settled in its closed bin
-        return Collect(block, b, Settle(block, b.maxSettleTime, b.kineticEnergy, "bed", progress));
+        return Collect(block, b, Settle(block, b.maxSettleTime, b.kineticEnergy, "bed", s.file, progress));
 
     // 2. Tile it. Positions are wrapped into the block; clumps that would cut the bin's end walls are
     // left out (a thin layer at the two ends), so the tiled bed starts without wall overlaps.
@@ -149,7 +184,7 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
                          p.angularVelocity[c]);
         }
     bed.SetTimeStepFraction(b.timeStepFraction);
-    const bool settled = Settle(bed, b.maxSettleTime, b.kineticEnergy, "bed (tiled)", progress);
+    const bool settled = Settle(bed, b.maxSettleTime, b.kineticEnergy, "bed (tiled)", s.file, progress);
     if (!settled)
         Log(LogLevel::Warning, s.file, ": bed: kinetic energy ", bed.KineticEnergy(),
             " J still above bed.kinetic_energy = ", b.kineticEnergy,

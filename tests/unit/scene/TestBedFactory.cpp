@@ -11,16 +11,20 @@ using namespace grit::test;
 
 namespace
 {
-std::string BedScene(const std::filesystem::path& dir, int blocks, int layers)
+// `extra` is added to the bed section; `e` is the restitution of every pair.
+std::string BedScene(const std::filesystem::path& dir, int blocks, int layers, const std::string& extra = "",
+                     const std::string& e = "0.3", const std::string& name = "bed.yaml")
 {
-    return WriteText(dir, "bed.yaml",
+    return WriteText(dir, name,
                      std::string(R"(grit: 1
 materials:
   sand: {youngs_modulus: 2.5e7, poisson_ratio: 0.25, density: 2600}
   wall: {youngs_modulus: 2.5e7, poisson_ratio: 0.25, density: 2600}
 pairs:
-  - {materials: [sand, sand], restitution: 0.3, static_friction: 0.5, rolling_friction: 0.1}
-  - {materials: [sand, wall], restitution: 0.3, static_friction: 0.5, rolling_friction: 0.1}
+  - {materials: [sand, sand], restitution: )" +
+                                 e + R"(, static_friction: 0.5, rolling_friction: 0.1}
+  - {materials: [sand, wall], restitution: )" +
+                                 e + R"(, static_friction: 0.5, rolling_friction: 0.1}
 templates:
   grain: {spheres: [[0, 0, 0, 0.008]]}
 distributions:
@@ -39,6 +43,7 @@ bed:
   block_settle_time: 0.25
   max_settle_time: 1.2
   kinetic_energy: 1.0e-3
+)" + extra + R"(
 solver: {rayleigh_fraction: 0.2, end_time: 0.01}
 )");
 }
@@ -93,4 +98,29 @@ TEST_CASE("A saved bed is reused, and one built from another bed section is refu
     std::filesystem::copy_file(dir / "bed.h5", dir / "moved.h5");
     const Scene moved = LoadScene(BedScene(dir, 1, 1), {"bed.file=" + (dir / "moved.h5").string()});
     CHECK(ObtainBed(moved).position == built.position);
+}
+
+TEST_CASE("A bed whose settling gains more energy than gravity gives is refused as unstable", "[scene][bed]")
+{
+    // Grains settling from rest can gain no more kinetic energy than their fall releases. Half the
+    // Rayleigh step with restitution 0.1 (strongly damped contacts, whose stable step is shorter in
+    // this integrator: docs/granular.md) explodes: the factory must say so, not save the result.
+    const auto dir = ScratchDir("bed_unstable");
+    const Scene unstable =
+        LoadScene(BedScene(dir, 1, 1, "  time_step_fraction: 0.5", "0.1", "unstable.yaml"));
+    try
+    {
+        BuildBed(unstable);
+        FAIL("an unstable bed was built");
+    }
+    catch (const GritError& e)
+    {
+        const std::string m = e.what();
+        INFO(m);
+        CHECK(m.find("unstable.yaml") != std::string::npos);
+        CHECK(m.find("bed.time_step_fraction") != std::string::npos);
+        CHECK(m.find("exceeds") != std::string::npos);
+    }
+    // The same bed at the default step (0.2) builds and settles.
+    CHECK(BuildBed(LoadScene(BedScene(dir, 1, 1, "", "0.1", "stable.yaml"))).settled);
 }
