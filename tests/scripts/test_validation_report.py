@@ -65,4 +65,11 @@ subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"),
 text = open(out).read()
 check("Scatter between bed samples (1 repeat of base cases" in text and "net traction 7.0 %" in text, "seed scatter")
 check("1 of 2 variant cases move every mean by at most 5 %" in text, "seed repeats are not variant cases")
+# With that scatter between beds (5.1 % relative standard deviation of net traction), the 1311 -> 1706
+# fall of net traction (-2 N of 30 N, one bed each) is no longer told apart from it, while the
+# larger changes stay judged.
+lines = {ln.split("*:")[0].strip("- *"): ln for ln in text.splitlines() if ln.startswith("- *")}
+mu = lines["larger mu_s^p raises net traction, lowers gross traction and sinkage"]
+check("net traction rises: **undecided**" in mu, "a change within the scatter between beds is undecided")
+check("sinkage falls: **holds**" in mu, "a change beyond the scatter stays judged")
 print("validation report and convergence table: OK")
