@@ -4,7 +4,7 @@
 # -0.25 ... +0.25 m. Whether its means match the full rig's within 5 % is what the convergence study
 # in docs/validation.md has to show; until it does, treat its numbers as the reduced rig's only.
 #
-#   tools/sweep scenes/reduced/rig.yaml --materials 1311,1706 -j 2 -o out/reduced
+#   tools/sweep scenes/reduced/rig.yaml --materials 1311,1706 -j 2 -o out/convergence/base
 # The variables below the first three are the rig's size; tools/convergence enlarges them one at a
 # time (each size gets its own bed file).
 grit: 1
