@@ -45,6 +45,17 @@ check(os.path.exists(os.path.join(d, "traction_reduced.png")) and os.path.exists
       "figures missing")
 check("Not run yet: no `docs/validation/sweep_paper.csv`" in text, "missing paper sweep not reported")
 check("Not run yet: `tools/convergence`" in text, "missing convergence not reported")
+check("Not measured yet: `tools/rig_cost`" in text, "missing rig cost not reported")
+with open(os.path.join(d, "rig_cost.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(["rig", "scene", "material", "slip", "threads", "clumps", "first_steps_s_per_step", "case_steps",
+                "estimate_h", "correction", "corrected_h", "measured_h"])
+    w.writerow(["reduced", "scenes/reduced/rig.yaml", "1311", 0.2, 1, 12600, 0.01, 500000, 1.39, 0.5, 0.69, 0.69])
+    w.writerow(["paper", "scenes/paper/rig.yaml", "1311", 0.2, 1, 70000, 0.1, 1600000, 44.4, 0.5, 22.2, ""])
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
+text = open(out).read()
+check("| paper | `scenes/paper/rig.yaml` | 1311 | 0.2 | 1 | 70000 | 0.1000 | 1600000 | 44.40 | 0.50 | 22.20 | - |"
+      in text, "rig cost row")
 
 # Convergence table: a variant 4 % off passes, 6 % off fails.
 conv = os.path.join(d, "conv")
