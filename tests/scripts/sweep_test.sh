@@ -31,6 +31,22 @@ echo "$again"
 [ "$(tail -n +2 "$work/out/summary.csv" | wc -l)" -eq 4 ]
 head -2 "$work/out/summary.csv" | tail -1 | grep -q '^1311,0.1,'
 echo "narrower sweep keeps all 4 rows"
+# --window re-averages the finished runs: over the scene's own window it reproduces grit's summary
+# exactly; over a narrower one it has fewer records. Its table goes to --table, the runs stay put.
+for w in "-0.04,-0.01" "-0.03,-0.01"; do
+  "$src/tools/sweep" "$src/tests/data/tiny_rig.yaml" --materials 1311,1308 --slips 0.1,0.4 -o "$work/out" \
+    --set "variables.bed_dir=$work/beds" --grit "$grit" "--window=$w" --table "$work/window_$w" >/dev/null
+done
+/usr/bin/python3 - "$work/out/summary.csv" "$work/window_-0.04,-0.01/summary.csv" "$work/window_-0.03,-0.01/summary.csv" <<'PY'
+import csv, sys
+own, same, narrow = ({(r["material"], r["slip"]): r for r in csv.DictReader(open(p))} for p in sys.argv[1:])
+assert own.keys() == same.keys() == narrow.keys() and len(own) == 4
+for k, r in own.items():
+    for q in ["net_traction_N", "net_traction_std_N", "gross_traction_N", "sinkage_m", "actual_slip", "samples"]:
+        assert float(same[k][q]) == float(r[q]), (k, q, same[k][q], r[q])
+    assert 0 < int(narrow[k]["samples"]) < int(r["samples"]), (k, narrow[k]["samples"], r["samples"])
+print("re-averaged windows: the scene's own reproduces the summary, a narrower one has fewer records")
+PY
 # Repeats on two bed seeds: one bed per seed, a row per case in cases.csv, and the summary's mean
 # and standard error taken across the seeds.
 "$src/tools/sweep" "$src/tests/data/tiny_rig.yaml" --materials 1311 --slips 0.4 --seeds 1,2 -j 2 \
