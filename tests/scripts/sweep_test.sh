@@ -22,6 +22,9 @@ for r in rows:
         assert int(r["samples"]) < 40 or not math.isnan(v), (q, r)
 print("sweep table: 4 cases")
 PY
+# Each material's bed as `grit bed` reported it.
+[ "$(tail -n +2 "$work/out/beds.csv" | wc -l)" -eq 2 ]
+grep -q '^1311,,tiny_gemm1311_s1.h5,' "$work/out/beds.csv"
 again=$("${sweep[@]}")
 echo "$again"
 [ "$(echo "$again" | grep -c 'done before')" -eq 4 ]

@@ -58,6 +58,13 @@ for suffix, rho, ang in [("", 1774, 24.2), ("_x2", 1916, 29.0)]:
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
 text = open(out).read()
 check("1706: bulk density +142 kg/m^3, angle +4.8 deg" in text, "size change of the material checks")
+with open(os.path.join(d, "beds_reduced.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(["material", "bed_seed", "file", "clumps", "bulk_density_kg_m3", "surface_height_m", "flatness_rms_m",
+                "kinetic_energy_J"])
+    w.writerow(["1301", "", "reduced_gemm1301_x0.6_l5_s1.h5", 12601, 1875.7, 0.2763, 0.023, 0.07967])
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
+check("| 1301 | 1 | 12601 | 1876 | 0.2763 | 0.0230 | 0.0797 |" in open(out).read(), "beds table")
 with open(os.path.join(d, "rig_cost.csv"), "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(["rig", "scene", "material", "slip", "threads", "clumps", "first_steps_s_per_step", "case_steps",
