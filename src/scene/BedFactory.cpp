@@ -14,13 +14,16 @@ namespace grit
 
 namespace
 {
-// Potential energy of the clumps in the world's gravity, J (zero at the origin).
-Real PotentialEnergy(const GranularWorld& w)
+// Work gravity did on the clumps (J) between positions `before` and now: the displacement is taken
+// by the domain's minimum image, so a clump crossing a periodic boundary (with gravity tilted along
+// it, as for slope beds) counts its real descent, not its jump across the block.
+Real GravityWork(const GranularWorld& w, const std::vector<Vec3>& before)
 {
     const ParticleStore& p = w.Particles();
+    const Domain::Image image = w.Settings().domain.MakeImage();
     Real e = 0;
     for (std::size_t c = 0; c < p.ClumpCount(); ++c)
-        e -= p.mass[c] * w.Settings().gravity.dot(p.position[c]);
+        e += p.mass[c] * w.Settings().gravity.dot(image(p.position[c] - before[c]));
     return e;
 }
 
@@ -33,7 +36,8 @@ bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what
 {
     const std::size_t chunk = std::max<std::size_t>(1, std::size_t(0.01 / w.TimeStep()));
     const std::size_t total = std::size_t(std::ceil(maxTime / w.TimeStep()));
-    const Real start = w.KineticEnergy() + PotentialEnergy(w);
+    Real gained = w.KineticEnergy(); // the start's, plus what gravity has done since
+    std::vector<Vec3> before = w.Particles().position;
     // Room for the elastic energy of the contacts at the start: every clump falling by its
     // smallest sphere's radius, far above what a packing stores and far below an explosion.
     Real slack = 0;
@@ -52,6 +56,8 @@ bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what
         const std::size_t n = std::min(chunk, total - done);
         w.Step(n);
         done += n;
+        gained += GravityWork(w, before);
+        before = w.Particles().position;
         const Real ke = w.KineticEnergy();
         if (progress)
         {
@@ -60,7 +66,6 @@ bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what
                           what.c_str(), Real(done) * w.TimeStep(), ke, energy);
             progress(line);
         }
-        const Real gained = start - PotentialEnergy(w);
         if (ke > gained + slack)
             Fail(file, ": bed: ", what, ": kinetic energy ", ke, " J at t = ", Real(done) * w.TimeStep(),
                  " s exceeds the ", gained + slack,

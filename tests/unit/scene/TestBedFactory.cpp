@@ -124,3 +124,20 @@ TEST_CASE("A bed whose settling gains more energy than gravity gives is refused 
     // The same bed at the default step (0.2) builds and settles.
     CHECK(BuildBed(LoadScene(BedScene(dir, 1, 1, "", "0.1", "stable.yaml"))).settled);
 }
+
+TEST_CASE("A periodic bed under tilted gravity is not mistaken for an unstable one", "[scene][bed]")
+{
+    // Slope beds tilt gravity along the periodic x of their block, and grains crossing its boundary
+    // jump by a block length uphill or downhill. Here frictionless grains slide down a 30 degree
+    // tilt and cross the 8 cm block many times, gaining kinetic energy from gravity all along: the
+    // energy check must count their real displacement, not the jumps.
+    const auto dir = ScratchDir("bed_tilted");
+    const std::string path = BedScene(dir, 3, 1);
+    std::ifstream in(path);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (std::size_t at;
+         (at = text.find("static_friction: 0.5, rolling_friction: 0.1")) != std::string::npos;)
+        text.replace(at, 43, "static_friction: 0.0, rolling_friction: 0.0");
+    const Scene tilted = LoadScene(WriteText(dir, "tilted.yaml", text + "gravity: [-4.905, 0, -8.49571]\n"));
+    CHECK_NOTHROW(BuildBed(tilted));
+}
