@@ -149,11 +149,6 @@ inline Quat BodyRotation(const Quat& q0, const Vec3& L, const Vec3& invI, int ax
     }
 }
 
-bool Isotropic(const Vec3& I)
-{
-    return I[0] == I[1] && I[1] == I[2];
-}
-
 // Rolling friction on an isotropic body: L is parallel to omega, so the limiter of KickedMomentum
 // reduces |L| by at most the impulse `rollImpulse` (N m s) and never below zero.
 inline Vec3 SphereKick(const Vec3& L, Real rollImpulse)

@@ -21,7 +21,7 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
     // Moments equal but for the round-off of the template's integration and eigen-solve are made
     // equal (a change below 1e-9 of them), so symmetric clumps are recognised as such.
     auto close = [](Real a, Real b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
-    if (I[0] == I[1] && I[1] == I[2])
+    if (Isotropic(I))
         ; // isotropic already (a lone sphere)
     else if (close(I[0], I[1]) && close(I[1], I[2]))
         I.setConstant(I.sum() / 3.0);
@@ -35,7 +35,7 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
                 break;
             }
         }
-    const int axis = I[0] == I[1] && I[1] == I[2] ? -1 : SymmetryAxis(I);
+    const int axis = Isotropic(I) ? -1 : SymmetryAxis(I);
     const Quat qn = q.normalized();
     position.push_back(x);
     orientation.push_back(qn);
@@ -59,7 +59,7 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
     firstSphere.push_back(static_cast<std::uint32_t>(SphereCount()));
     sphereCount.push_back(static_cast<std::uint32_t>(tpl.BodySpheres().size()));
     centred.push_back(tpl.BodySpheres().size() == 1 && tpl.BodySpheres()[0].center.isZero(0));
-    simple.push_back(centred.back() && I[0] == I[1] && I[1] == I[2]);
+    simple.push_back(centred.back() && Isotropic(I));
     symmetryAxis.push_back(std::int8_t(axis));
     id.push_back(c);
     std::uint32_t slot = 0;

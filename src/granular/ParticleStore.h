@@ -85,6 +85,12 @@ struct ParticleStore
     Real UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R);
 };
 
+/// True when principal moments I (kg m^2) are exactly equal (a sphere, or a clump made so).
+inline bool Isotropic(const Vec3& I)
+{
+    return I[0] == I[1] && I[1] == I[2];
+}
+
 /// Which body axis (0, 1, 2) principal moments I (kg m^2) are symmetric about (the other two exactly
 /// equal), or -1. An isotropic I gives 0: test for isotropy first where it matters.
 inline int SymmetryAxis(const Vec3& I)
