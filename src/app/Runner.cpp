@@ -53,9 +53,10 @@ private:
     bool mDirty = false;
 };
 
-CheckpointData Capture(Simulation& sim, const std::string& resultPath, std::size_t records)
+CheckpointData Capture(Simulation& sim, const std::string& resultPath, std::size_t records, double wallSeconds)
 {
     CheckpointData d;
+    d.wallSeconds = wallSeconds;
     d.sceneText = sim.GetScene().resolvedText;
     d.resultPath = resultPath;
     d.records = records;
@@ -103,6 +104,11 @@ RunOutcome RunScene(const RunOptions& opt)
     out.table.columns = sim.Columns();
     std::unique_ptr<ResultFile> result;
     std::vector<Real> row;
+    // Wall time before this process (s): a resumed run continues the clock of its checkpoint.
+    double priorWall = 0;
+    bool priorWallKnown = true;
+    const auto runWall = [&]()
+    { return priorWall + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     if (!opt.resume.empty())
     {
         CheckpointData cp = ReadCheckpoint(opt.resume);
@@ -114,6 +120,8 @@ RunOutcome RunScene(const RunOptions& opt)
         sim.LoadCouplingState(cp.rig);
         out.resultPath = cp.resultPath;
         out.checkpointPath = opt.resume;
+        priorWallKnown = cp.wallSeconds >= 0;
+        priorWall = priorWallKnown ? cp.wallSeconds : 0.0;
         result = std::make_unique<ResultFile>(cp.resultPath, sim.Columns(), cp.records, sim.StepCount());
         // The rows before the checkpoint come back from the result file for the summary.
         h5::File f(cp.resultPath, h5::Mode::ReadOnly);
@@ -168,7 +176,7 @@ RunOutcome RunScene(const RunOptions& opt)
         if (stop || (o.checkpointEvery > 0 && step % std::uint64_t(o.checkpointEvery) == 0))
         {
             result->Flush();
-            WriteCheckpoint(out.checkpointPath, Capture(sim, result->Path(), result->Records()));
+            WriteCheckpoint(out.checkpointPath, Capture(sim, result->Path(), result->Records(), runWall()));
         }
         if (stop)
         {
@@ -182,6 +190,8 @@ RunOutcome RunScene(const RunOptions& opt)
                          (unsigned long long)step, sim.Time(), out.checkpointPath.c_str());
             out.stateHash = sim.Soil().StateHash();
             out.steps = step;
+            out.wallSeconds = runWall();
+            out.processWallSeconds = out.wallSeconds - priorWall;
             return out;
         }
         const auto now = std::chrono::steady_clock::now();
@@ -223,10 +233,16 @@ RunOutcome RunScene(const RunOptions& opt)
     for (const auto& e : out.expectations)
         pass = pass && e.pass;
     out.exitCode = pass ? 0 : 1;
-    out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.wallSeconds = runWall();
+    out.processWallSeconds = out.wallSeconds - priorWall;
     out.steps = sim.StepCount();
     out.stateHash = sim.Soil().StateHash();
     result->SetAttribute("wall_time_s", out.wallSeconds);
+    result->SetAttribute("wall_time_last_process_s", out.processWallSeconds);
+    if (!priorWallKnown)
+        result->SetAttribute("wall_time_note",
+                             std::string("wall_time_s counts from the resume only: the checkpoint it resumed from "
+                                         "was written before grit carried the wall time across resumes"));
     // Where the soil's time went in this process (a resumed run counts from its resume), and how
     // often the neighbour lists were rebuilt over the whole run: the first things to read when a
     // scene runs slower than the benchmarks suggest.

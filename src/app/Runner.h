@@ -31,7 +31,11 @@ struct RunOutcome
     Table table; ///< the whole timeseries
     std::vector<ExpectResult> expectations;
     std::uint64_t stateHash = 0; ///< GranularWorld::StateHash at the end
+    /// Wall time of the whole run (s): this process's, plus, after a resume, the time up to the
+    /// checkpoint it resumed from (carried in the checkpoint), so a case stopped and resumed reports
+    /// about what it would have taken in one go. Work redone after the checkpoint is not counted.
     double wallSeconds = 0;
+    double processWallSeconds = 0; ///< wall time of this process alone (s)
     std::uint64_t steps = 0;
 };
 

@@ -103,6 +103,7 @@ void WriteCheckpoint(const std::string& path, const CheckpointData& d)
         h5::SetAttr(root, "scene", d.sceneText);
         h5::SetAttr(root, "result", d.resultPath);
         h5::SetAttr(root, "records", (long long)d.records);
+        h5::SetAttr(root, "wall_time_s", Real(d.wallSeconds));
         h5::SetAttr(root, "format", kCheckpointFormat);
         const GranularWorld::Checkpoint& w = d.world;
         h5::Handle g = h5::Group(root, "granular");
@@ -149,6 +150,8 @@ CheckpointData ReadCheckpoint(const std::string& path)
     d.sceneText = h5::GetAttrString(root, "scene");
     d.resultPath = h5::GetAttrString(root, "result");
     d.records = std::size_t(h5::GetAttrInt(root, "records"));
+    // Optional within format 2: checkpoints of running cases written before it was added still resume.
+    d.wallSeconds = h5::HasAttr(root, "wall_time_s") ? h5::GetAttrReal(root, "wall_time_s") : -1.0;
     h5::Handle g = h5::OpenGroup(root, "granular");
     GranularWorld::Checkpoint& w = d.world;
     w.time = h5::GetAttrReal(g.Id(), "time");

@@ -14,6 +14,9 @@ struct CheckpointData
     std::string sceneText;   ///< resolved scene of the run (a resume must use the same)
     std::string resultPath;  ///< the run's result file
     std::size_t records = 0; ///< timeseries rows written up to this point
+    /// Wall time (s) the run had taken up to this checkpoint, over all its processes; negative in
+    /// a checkpoint written before grit carried it.
+    double wallSeconds = -1;
     GranularWorld::Checkpoint world;
     std::vector<Real> rigid; ///< RigidWorld::SaveState (empty without rigid bodies)
     std::vector<Real> rig;   ///< WheelRig::SaveState (empty without a wheel)

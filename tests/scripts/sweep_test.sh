@@ -34,6 +34,23 @@ echo "$again"
 [ "$(tail -n +2 "$work/out/summary.csv" | wc -l)" -eq 4 ]
 head -2 "$work/out/summary.csv" | tail -1 | grep -q '^1311,0.1,'
 echo "narrower sweep keeps all 4 rows"
+# A case resumed by a grit that did not carry the wall time across the resume (no
+# wall_time_last_process_s, a --resume in its log) has no known wall time: NaN, not the last part's.
+cp -r "$work/out" "$work/old_resume"
+case="$work/old_resume/1311/slip_+0.1000"
+echo '$ grit run ... --resume checkpoint.h5' >> "$case/log.txt"
+/usr/bin/python3 -c "import h5py, sys; f = h5py.File(sys.argv[1], 'r+'); del f.attrs['wall_time_last_process_s']" \
+  "$case/result.h5"
+"$src/tools/sweep" "$src/tests/data/tiny_rig.yaml" --materials 1311,1308 --slips 0.1,0.4 -o "$work/old_resume" \
+  --set "variables.bed_dir=$work/beds" --grit "$grit" >/dev/null
+/usr/bin/python3 - "$work/out/summary.csv" "$work/old_resume/summary.csv" <<'PY'
+import csv, math, sys
+own, old = ({(r["material"], r["slip"]): r for r in csv.DictReader(open(p))} for p in sys.argv[1:])
+for k, r in own.items():
+    assert float(r["wall_time_s"]) > 0, (k, r["wall_time_s"])
+    assert math.isnan(float(old[k]["wall_time_s"])) == (k == ("1311", "0.1")), (k, old[k]["wall_time_s"])
+print("a resume that did not carry the clock has no wall time")
+PY
 # --window re-averages the finished runs: over the scene's own window it reproduces grit's summary
 # exactly; over a narrower one it has fewer records. Its table goes to --table, the runs stay put.
 for w in "-0.04,-0.01" "-0.03,-0.01"; do

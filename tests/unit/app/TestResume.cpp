@@ -3,6 +3,7 @@
 #include "../scene/SceneFiles.h"
 #include "app/Runner.h"
 #include "core/Parallel.h"
+#include "io/Checkpoint.h"
 #include "io/H5.h"
 
 #include <catch2/catch.hpp>
@@ -111,6 +112,10 @@ TEST_CASE("A wheel run stopped at a checkpoint and resumed equals the uninterrup
     REQUIRE(b1.interrupted);
     CHECK(b1.exitCode == 130);
     CHECK(b1.steps == 1234);
+    // The checkpoint carries the wall time spent so far (s).
+    const double wallAtStop = ReadCheckpoint(b1.checkpointPath).wallSeconds;
+    CHECK(wallAtStop > 0);
+    CHECK(wallAtStop <= b1.wallSeconds);
 
     RunOptions second = whole;
     second.outDir = (dir / "elsewhere").string(); // ignored: the checkpoint names its result file
@@ -120,6 +125,16 @@ TEST_CASE("A wheel run stopped at a checkpoint and resumed equals the uninterrup
     CHECK(b2.resultPath == b1.resultPath);
     CHECK(b2.steps == a.steps);
     CHECK(b2.stateHash == a.stateHash);
+    // The resumed run's wall time continues the checkpoint's clock, so a sweep's wall_time_s is the
+    // case's, not only its last process's.
+    CHECK(b2.processWallSeconds > 0);
+    CHECK(b2.wallSeconds == Approx(wallAtStop + b2.processWallSeconds).epsilon(1e-12));
+    {
+        h5::File f(b2.resultPath, h5::Mode::ReadOnly);
+        CHECK(h5::GetAttrReal(f.Id(), "wall_time_s") == b2.wallSeconds);
+        CHECK(h5::GetAttrReal(f.Id(), "wall_time_last_process_s") == b2.processWallSeconds);
+        CHECK_FALSE(h5::HasAttr(f.Id(), "wall_time_note"));
+    }
 
     // The timeseries on disk, wheel columns included, is the same to the last bit.
     const Table ta = ReadTable(a.resultPath, a.table.columns), tb = ReadTable(b2.resultPath, a.table.columns);
