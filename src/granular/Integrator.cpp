@@ -40,11 +40,15 @@ inline Real InverseNorm(Real n2)
     return std::abs(n2 - 1.0) < 1e-8 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
 }
 
-// q / |q| by InverseNorm.
+// q / |q| by InverseNorm. The squared norm is summed from the scalars, in the order Eigen's
+// squaredNorm() sums the coefficients (x, y, z, w) in two-lane packets, (x^2 + z^2) + (y^2 + w^2), so
+// the result is bitwise the same: Eigen's packet load of a quaternion just written as four scalars
+// cannot be forwarded from those stores and stalled the rotation (a third of its time, perf).
 inline Quat Normalised(const Quat& q)
 {
-    const Real inv = InverseNorm(q.squaredNorm());
-    return Quat(q.w() * inv, q.x() * inv, q.y() * inv, q.z() * inv);
+    const Real w = q.w(), x = q.x(), y = q.y(), z = q.z();
+    const Real inv = InverseNorm((x * x + z * z) + (y * y + w * w));
+    return Quat(w * inv, x * inv, y * inv, z * inv);
 }
 
 // q <- q (c, s e_K): the product with a rotation about body axis K written out (8 products, not 16).
