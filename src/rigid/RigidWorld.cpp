@@ -72,9 +72,10 @@ struct RigidWorld::Impl
     }
 };
 
-RigidWorld::RigidWorld(const Vec3& gravity) : mImpl(std::make_unique<Impl>())
+RigidWorld::RigidWorld(const Vec3& gravity, const Vec3& origin) : mOrigin(origin), mImpl(std::make_unique<Impl>())
 {
     Require(gravity.allFinite(), "rigid world: gravity must be finite (m/s^2)");
+    Require(origin.allFinite(), "rigid world: the origin must be finite (m)");
     mImpl->world.setGravity(ToBt(gravity));
     // Joint accuracy matters for the rig: more solver iterations, split impulse off.
     mImpl->world.getSolverInfo().m_numIterations = 50;
@@ -101,7 +102,7 @@ BodyHandle RigidWorld::AddBody(const RigidBodyDesc& d)
                 "rigid body: inertia must be three positive numbers (kg m^2)");
     }
     btTransform t;
-    t.setOrigin(ToBt(d.position));
+    t.setOrigin(ToBt(d.position - mOrigin));
     t.setRotation(ToBt(d.orientation.normalized()));
     auto state = std::make_unique<btDefaultMotionState>(t);
     btCollisionShape* shape = &mImpl->emptyShape;
@@ -182,7 +183,7 @@ void RigidWorld::SetKinematicState(BodyHandle b, const Vec3& x, const Quat& q, c
     btRigidBody& body = mImpl->Body(b);
     Require(body.isKinematicObject(), "rigid body ", b, ": SetKinematicState needs a kinematic body");
     btTransform t;
-    t.setOrigin(ToBt(x));
+    t.setOrigin(ToBt(x - mOrigin));
     t.setRotation(ToBt(q.normalized()));
     mImpl->states[b]->setWorldTransform(t);
     body.setWorldTransform(t);
@@ -213,7 +214,7 @@ void RigidWorld::Step(Real dt)
 
 Vec3 RigidWorld::Position(BodyHandle b) const
 {
-    return FromBt(mImpl->Body(b).getCenterOfMassPosition());
+    return FromBt(mImpl->Body(b).getCenterOfMassPosition()) + mOrigin;
 }
 Quat RigidWorld::Orientation(BodyHandle b) const
 {
@@ -325,7 +326,8 @@ BodyHandle RigidWorld::AddStaticMesh(const TriangleMesh& mesh, Real friction)
     Require(std::isfinite(friction) && friction >= 0, "static mesh: friction must be >= 0");
     auto tm = std::make_unique<btTriangleMesh>();
     for (const auto& t : mesh.triangles)
-        tm->addTriangle(ToBt(mesh.vertices[t[0]]), ToBt(mesh.vertices[t[1]]), ToBt(mesh.vertices[t[2]]));
+        tm->addTriangle(ToBt(mesh.vertices[t[0]] - mOrigin), ToBt(mesh.vertices[t[1]] - mOrigin),
+                        ToBt(mesh.vertices[t[2]] - mOrigin));
     auto shape = std::make_unique<btBvhTriangleMeshShape>(tm.get(), true);
     btTransform t;
     t.setIdentity();
@@ -359,7 +361,7 @@ std::size_t RigidWorld::AddJoint(const JointDesc& d)
     const Vec3 z = x.cross(y);
     btMatrix3x3 basis(btScalar(x.x()), btScalar(y.x()), btScalar(z.x()), btScalar(x.y()), btScalar(y.y()),
                       btScalar(z.y()), btScalar(x.z()), btScalar(y.z()), btScalar(z.z()));
-    const btTransform frame(basis, ToBt(d.anchor));
+    const btTransform frame(basis, ToBt(d.anchor - mOrigin));
     const btTransform fa = a.getWorldTransform().inverse() * frame,
                       fb = b.getWorldTransform().inverse() * frame;
     // Euler order X-Z-Y keeps the free rotation (y) off the middle angle, which 6dof2 confines to

@@ -81,7 +81,12 @@ struct JointDesc
 class RigidWorld
 {
 public:
-    explicit RigidWorld(const Vec3& gravity);
+    /// gravity in m/s^2. `origin` (m, world) is the point Bullet's coordinates are measured from:
+    /// Bullet here is single precision (24-bit mantissa), so a body 0.5 m from it has its position
+    /// rounded to 6e-8 m and a step's displacement below half of that is lost (at dt = 2e-5 s, any
+    /// speed under 1.4 mm/s). Put it near the bodies whose small motions matter (a wheel's axle).
+    /// Everything grit passes in or reads back stays in world coordinates.
+    explicit RigidWorld(const Vec3& gravity, const Vec3& origin = Vec3::Zero());
     ~RigidWorld();
     RigidWorld(const RigidWorld&) = delete;
     RigidWorld& operator=(const RigidWorld&) = delete;
@@ -104,6 +109,8 @@ public:
     Vec3 AngularVelocity(BodyHandle b) const;
     Real Mass(BodyHandle b) const;
     std::size_t BodyCount() const;
+    /// The point Bullet's coordinates are measured from (m, world).
+    const Vec3& Origin() const { return mOrigin; }
 
     /// A static triangle mesh (the rigid ground: a plane, a ramp, a step) that shaped bodies touch
     /// through Bullet's contacts, with Coulomb coefficient `friction`. Returns its body handle.
@@ -142,6 +149,7 @@ public:
 
 private:
     struct Impl;
+    Vec3 mOrigin;
     std::unique_ptr<Impl> mImpl;
 };
 

@@ -447,6 +447,7 @@ void ReadSolver(const SceneReader& root, Scene& s)
     }
     v.threads = int(r.Integer("threads", 0, 1024, 0));
     v.skin = r.Number("skin", Range::NonNegative(), "m", 0.0);
+    v.rigidOrigin = r.Vector("rigid_origin", "m", Vec3::Zero());
     r.Finish();
 }
 

@@ -75,7 +75,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
     if (mScene.wheel)
     {
         const WheelSpec& ws = *mScene.wheel;
-        mRigid = std::make_unique<RigidWorld>(mScene.gravity);
+        mRigid = std::make_unique<RigidWorld>(mScene.gravity, mScene.solver.rigidOrigin);
         WheelRigSettings rs;
         rs.radius = ws.radius;
         rs.width = ws.width;
@@ -118,7 +118,7 @@ Simulation::~Simulation() = default;
 void Simulation::BuildBodies()
 {
     const Scene& sc = mScene;
-    mRigid = std::make_unique<RigidWorld>(sc.gravity);
+    mRigid = std::make_unique<RigidWorld>(sc.gravity, sc.solver.rigidOrigin);
     if (sc.ground)
     {
         MeshTransform t;

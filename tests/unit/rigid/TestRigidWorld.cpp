@@ -104,3 +104,31 @@ TEST_CASE("The driven axle turns through many revolutions without the joint brea
     CHECK(q.angularDistance(want) < 1e-3);
     CHECK(w.Position(wheel).norm() < 1e-4);
 }
+
+TEST_CASE("Bullet's single precision loses slow motion far from the rigid origin; an origin near the body keeps it",
+          "[rigid]")
+{
+    // A wheel at the paper rig's axle height (0.54 m) sinking at 1 mm/s with the study's step. Its
+    // per-step displacement, 2.07e-8 m, is under half the float spacing at 0.54 m (6e-8 m), so
+    // with the origin at the world's zero every step rounds back to where it was.
+    const Real dt = 2.07e-5, v = -1e-3;
+    const int n = GENERATE(1000, 5000);
+    const Vec3 start(0.1, 0, 0.54);
+    for (const bool near : {false, true})
+    {
+        RigidWorld w(Vec3::Zero(), near ? Vec3(0, 0, 0.54) : Vec3::Zero());
+        RigidBodyDesc d = Wheel(start);
+        d.velocity = Vec3(0, 0, v);
+        const BodyHandle b = w.AddBody(d);
+        const Real z0 = w.Position(b).z(); // the start as Bullet holds it (rounded to a float)
+        for (int k = 0; k < n; ++k)
+            w.Step(dt);
+        const Real moved = w.Position(b).z() - z0;
+        if (near)
+            CHECK(moved == Approx(v * n * dt).epsilon(1e-4)); // float spacing near the origin: 4e-15 m
+        else
+            CHECK(moved == 0.0);
+        // Positions read back are in world coordinates either way.
+        CHECK(w.Position(b).x() == Approx(start.x()).epsilon(1e-7));
+    }
+}
