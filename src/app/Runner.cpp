@@ -53,7 +53,8 @@ private:
     bool mDirty = false;
 };
 
-CheckpointData Capture(Simulation& sim, const std::string& resultPath, std::size_t records, double wallSeconds)
+CheckpointData Capture(Simulation& sim, const std::string& resultPath, std::size_t records,
+                       double wallSeconds)
 {
     CheckpointData d;
     d.wallSeconds = wallSeconds;
@@ -240,9 +241,10 @@ RunOutcome RunScene(const RunOptions& opt)
     result->SetAttribute("wall_time_s", out.wallSeconds);
     result->SetAttribute("wall_time_last_process_s", out.processWallSeconds);
     if (!priorWallKnown)
-        result->SetAttribute("wall_time_note",
-                             std::string("wall_time_s counts from the resume only: the checkpoint it resumed from "
-                                         "was written before grit carried the wall time across resumes"));
+        result->SetAttribute(
+            "wall_time_note",
+            std::string("wall_time_s counts from the resume only: the checkpoint it resumed from "
+                        "was written before grit carried the wall time across resumes"));
     // Where the soil's time went in this process (a resumed run counts from its resume), and how
     // often the neighbour lists were rebuilt over the whole run: the first things to read when a
     // scene runs slower than the benchmarks suggest.

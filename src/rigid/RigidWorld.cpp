@@ -72,7 +72,8 @@ struct RigidWorld::Impl
     }
 };
 
-RigidWorld::RigidWorld(const Vec3& gravity, const Vec3& origin) : mOrigin(origin), mImpl(std::make_unique<Impl>())
+RigidWorld::RigidWorld(const Vec3& gravity, const Vec3& origin)
+    : mOrigin(origin), mImpl(std::make_unique<Impl>())
 {
     Require(gravity.allFinite(), "rigid world: gravity must be finite (m/s^2)");
     Require(origin.allFinite(), "rigid world: the origin must be finite (m)");

@@ -105,8 +105,9 @@ TEST_CASE("The driven axle turns through many revolutions without the joint brea
     CHECK(w.Position(wheel).norm() < 1e-4);
 }
 
-TEST_CASE("Bullet's single precision loses slow motion far from the rigid origin; an origin near the body keeps it",
-          "[rigid]")
+TEST_CASE(
+    "Bullet's single precision loses slow motion far from the rigid origin; an origin near the body keeps it",
+    "[rigid]")
 {
     // A wheel at the paper rig's axle height (0.54 m) sinking at 1 mm/s with the study's step. Its
     // per-step displacement, 2.07e-8 m, is under half the float spacing at 0.54 m (6e-8 m), so
