@@ -8,7 +8,8 @@ usage: tools/plot_traction.py SUMMARY.csv | RESULT.h5... [-o OUT.png] [--prescri
 A SUMMARY.csv is what tools/sweep writes. For result files, each one's material comes from its
 scene (bed.material). Points sit at the measured mean slip over the summary window (or, with
 --prescribed, at the driver's slip). --reference adds a user-supplied curve (the CSV of tools/r2.py).
-SI units.
+Error bars, where a sweep table has them, are twice the standard error of each window mean (batch
+means; across seeds for rows averaged over bed seeds). SI units.
 """
 import argparse
 import collections
@@ -19,6 +20,17 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+
+NAN = float("nan")
+
+
+def number(text):
+    """A table cell as a number; NaN where it is empty or missing (tables from before a column)."""
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return NAN
 
 
 def scene_value(scene, section, key):
@@ -46,8 +58,9 @@ def main():
         with open(a.results[0]) as f:
             for r in csv.DictReader(f):
                 slip = float(r["slip" if a.prescribed else "actual_slip"])
+                err = [2 * number(r.get(q)) for q in ("net_traction_sem_N", "gross_traction_sem_N", "sinkage_sem_m")]
                 rows[r["material"]].append((slip, float(r["net_traction_N"]), float(r["gross_traction_N"]),
-                                            float(r["sinkage_m"])))
+                                            float(r["sinkage_m"])) + tuple(err))
     for path in [p for p in a.results if not p.endswith(".csv")]:
         with h5py.File(path, "r") as f:
             if "summary" not in f:
@@ -62,7 +75,7 @@ def main():
                     if line.strip().startswith("slip:"):
                         slip = float(line.split(":", 1)[1])
             rows[material].append((slip, s["net_traction"].attrs["mean"], s["gross_traction"].attrs["mean"],
-                                   s["sinkage"].attrs["mean"]))
+                                   s["sinkage"].attrs["mean"], NAN, NAN, NAN))
     if a.materials:
         keep = set(a.materials.split(","))
         rows = {m: v for m, v in rows.items() if m in keep}
@@ -77,7 +90,9 @@ def main():
     for material, pts in sorted(rows.items()):
         pts.sort()
         for k, ax in enumerate(axes):
-            ax.plot([100 * p[0] for p in pts], [p[k + 1] for p in pts], "o-", label=material)
+            # matplotlib draws no bar for a NaN error (a run without a standard error).
+            ax.errorbar([100 * p[0] for p in pts], [p[k + 1] for p in pts], yerr=[p[k + 4] for p in pts], fmt="o-",
+                        capsize=3, label=material)
     for ax, label in zip(axes, labels):
         ax.set_xlabel("slip (%)")
         ax.set_ylabel(label)
