@@ -90,9 +90,10 @@ def main():
     for material, pts in sorted(rows.items()):
         pts.sort()
         for k, ax in enumerate(axes):
-            # matplotlib draws no bar for a NaN error (a run without a standard error).
-            ax.errorbar([100 * p[0] for p in pts], [p[k + 1] for p in pts], yerr=[p[k + 4] for p in pts], fmt="o-",
-                        capsize=3, label=material)
+            # No bar for a NaN error (a run without a standard error); matplotlib refuses all-NaN errors.
+            err = [p[k + 4] for p in pts]
+            ax.errorbar([100 * p[0] for p in pts], [p[k + 1] for p in pts],
+                        yerr=err if any(e == e for e in err) else None, fmt="o-", capsize=3, label=material)
     for ax, label in zip(axes, labels):
         ax.set_xlabel("slip (%)")
         ax.set_ylabel(label)
