@@ -18,7 +18,8 @@ variables:
   material: "1311"
   slip: "0.2"
   bed_step: "0.2"           # bed building's step, of the Rayleigh step: 0.1 for e^p = 0.15 (1301, 1105),
-                            # whose strongly damped contacts are unstable at 0.2 (docs/granular.md)
+                            # whose strongly damped contacts are unstable at 0.2 (docs/granular.md); tools/sweep
+                            # sets it from the material's restitution (tools/study_materials.py)
 templates:
   gemm_pair: {chain: {count: 2, radius: 0.0095, overlap: 0.3747}}
 distributions:
