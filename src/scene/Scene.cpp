@@ -447,7 +447,15 @@ void ReadSolver(const SceneReader& root, Scene& s)
     }
     v.threads = int(r.Integer("threads", 0, 1024, 0));
     v.skin = r.Number("skin", Range::NonNegative(), "m", 0.0);
-    v.rigidOrigin = r.Vector("rigid_origin", "m", Vec3::Zero());
+    // `axle` (a wheel rig) or a point [x, y, z] in m.
+    const SceneNode* origin = r.Node().Find("rigid_origin");
+    if (origin && origin->kind == SceneNode::Kind::Scalar)
+    {
+        v.rigidOriginAtAxle = r.Choice("rigid_origin", {"axle"}) == "axle";
+        if (!s.wheel) r.Error("rigid_origin", "a point [x, y, z] in m ('axle' needs a 'wheel' section)");
+    }
+    else
+        v.rigidOrigin = r.Vector("rigid_origin", "m", Vec3::Zero());
     r.Finish();
 }
 

@@ -75,7 +75,6 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
     if (mScene.wheel)
     {
         const WheelSpec& ws = *mScene.wheel;
-        mRigid = std::make_unique<RigidWorld>(mScene.gravity, mScene.solver.rigidOrigin);
         WheelRigSettings rs;
         rs.radius = ws.radius;
         rs.width = ws.width;
@@ -100,6 +99,11 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
             rs.start.z() =
                 std::max(rs.start.z(),
                          ClearAxleHeight(mSoil->Particles(), rs.start, ws.radius, ws.width) + ws.clearance);
+        // Bullet measures from the axle's start height when asked: the wheel's vertical motion is
+        // then resolved to nanometres instead of the 6e-8 m a float has at half a metre.
+        mRigid = std::make_unique<RigidWorld>(mScene.gravity, mScene.solver.rigidOriginAtAxle
+                                                                  ? Vec3(0, 0, rs.start.z())
+                                                                  : mScene.solver.rigidOrigin);
         std::map<std::string, std::string> values(ws.driverSettings.begin(), ws.driverSettings.end());
         auto driver = MakeBuiltinDriverRegistry().Create(
             ws.driver, PluginSettings(ws.driverWhere + ": wheel.driver.settings", values));

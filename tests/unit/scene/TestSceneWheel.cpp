@@ -29,3 +29,26 @@ TEST_CASE("A wheel given by density gets the mass of its mesh's solid", "[scene]
     o.insert(o.end(), {"wheel.density=500", "wheel.inertia=[1, -2, 3]"});
     CHECK_THROWS_WITH(LoadScene(scene, o), Catch::Contains("wheel.inertia"));
 }
+
+TEST_CASE("solver.rigid_origin: axle puts Bullet's origin at the wheel's start height", "[scene]")
+{
+    const auto dir = ScratchDir("wheel-origin");
+    const std::string scene = GRIT_SOURCE_DIR "/tests/data/tiny_rig.yaml";
+    const std::string beds = "variables.bed_dir=" + (dir / "beds").string();
+    Simulation plain(LoadScene(scene, {beds}));
+    CHECK(plain.Rigid()->Origin() == Vec3::Zero());
+    Simulation axle(LoadScene(scene, {beds, "solver.rigid_origin=axle"}));
+    const Vec3 o = axle.Rigid()->Origin();
+    const Vec3 x = axle.Rigid()->Position(axle.Rig()->Wheel());
+    CHECK(o.x() == 0.0);
+    CHECK(o.y() == 0.0);
+    // The wheel starts at the origin's height, so Bullet holds its height as 0 exactly.
+    CHECK(x.z() == o.z());
+    CHECK(x.z() == Approx(plain.Rigid()->Position(plain.Rig()->Wheel()).z()).epsilon(1e-7));
+    Simulation point(LoadScene(scene, {beds, "solver.rigid_origin=[0.1, 0, 0.5]"}));
+    CHECK(point.Rigid()->Origin() == Vec3(0.1, 0, 0.5));
+    CHECK_THROWS_WITH(LoadScene(scene, {beds, "solver.rigid_origin=wheel"}),
+                      Catch::Contains("solver.rigid_origin"));
+    CHECK_THROWS_WITH(LoadScene(scene, {beds, "solver.rigid_origin=[0, 1]"}),
+                      Catch::Contains("solver.rigid_origin"));
+}
