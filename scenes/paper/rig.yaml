@@ -57,6 +57,7 @@ solver:
   time_step: 2.07e-5        # s
   end_wheel_x: 1.3          # m
   max_time: 80              # s: at the slowest slip (54.8 %) the wheel needs about 59 s
+  rigid_origin: axle        # Bullet measures from the axle's height (see scenes/reduced/rig.yaml)
 output:
   timeseries_every: 500     # about every 10 ms
   snapshot_every: 250000    # about every 5 s

@@ -62,6 +62,10 @@ solver:
   time_step: "${time_step}"
   end_wheel_x: "${end_x}"
   max_time: 30
+  # Bullet (single precision) measures from the axle: the wheel's height resolved to nanometres, not
+  # the 6e-8 m that loses its slow sinking (the default with a wheel; written out so checkpoints and
+  # results from before, made at the world origin, do not pass for this scene's).
+  rigid_origin: axle
 output:
   timeseries_every: 500
   snapshot_every: 250000

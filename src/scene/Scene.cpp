@@ -454,8 +454,10 @@ void ReadSolver(const SceneReader& root, Scene& s)
         v.rigidOriginAtAxle = r.Choice("rigid_origin", {"axle"}) == "axle";
         if (!s.wheel) r.Error("rigid_origin", "a point [x, y, z] in m ('axle' needs a 'wheel' section)");
     }
+    else if (origin)
+        v.rigidOrigin = r.Vector("rigid_origin", "m");
     else
-        v.rigidOrigin = r.Vector("rigid_origin", "m", Vec3::Zero());
+        v.rigidOriginAtAxle = s.wheel.has_value(); // a wheel's sinkage needs its height resolved
     r.Finish();
 }
 

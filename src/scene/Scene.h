@@ -135,7 +135,8 @@ struct SolverSpec
     /// m: the point the rigid (Bullet, single-precision) world measures coordinates from; see
     /// RigidWorld. Near the wheel's axle it resolves the wheel's small vertical motions.
     Vec3 rigidOrigin = Vec3::Zero();
-    bool rigidOriginAtAxle = false; ///< `rigid_origin: axle`: (0, 0, the wheel's axle height at the start)
+    /// `rigid_origin: axle`, the default with a wheel: (0, 0, the wheel's axle height at the start)
+    bool rigidOriginAtAxle = false;
 };
 
 struct OutputSpec

@@ -118,4 +118,14 @@ lines = {ln.split("*:")[0].strip("- *"): ln for ln in text.splitlines() if ln.st
 mu = lines["larger mu_s^p raises net traction, lowers gross traction and sinkage"]
 check("net traction rises: **undecided**" in mu, "a change within the scatter between beds is undecided")
 check("sinkage falls: **holds**" in mu, "a change beyond the scatter stays judged")
+# An archive folder (with ABOUT.md) is listed with what it holds; a report made from it says so at the top.
+os.makedirs(os.path.join(d, "old_runs"))
+with open(os.path.join(d, "old_runs", "ABOUT.md"), "w") as f:
+    f.write("Runs from before the change.\n")
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
+check("- [old_runs](validation_old_runs.md): Runs from before the change." in open(out).read(), "archive listed")
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", os.path.join(d, "old_runs"),
+                       "-o", os.path.join(d, "validation_old_runs.md")])
+check("**Earlier runs, kept apart.** Runs from before the change." in open(os.path.join(d, "validation_old_runs.md")).read(),
+      "archive report says what it is")
 print("validation report and convergence table: OK")

@@ -30,13 +30,18 @@ TEST_CASE("A wheel given by density gets the mass of its mesh's solid", "[scene]
     CHECK_THROWS_WITH(LoadScene(scene, o), Catch::Contains("wheel.inertia"));
 }
 
-TEST_CASE("solver.rigid_origin: axle puts Bullet's origin at the wheel's start height", "[scene]")
+TEST_CASE(
+    "solver.rigid_origin: axle (the default with a wheel) puts Bullet's origin at the wheel's start height",
+    "[scene]")
 {
     const auto dir = ScratchDir("wheel-origin");
     const std::string scene = GRIT_SOURCE_DIR "/tests/data/tiny_rig.yaml";
     const std::string beds = "variables.bed_dir=" + (dir / "beds").string();
-    Simulation plain(LoadScene(scene, {beds}));
+    Simulation plain(LoadScene(scene, {beds, "solver.rigid_origin=[0, 0, 0]"}));
     CHECK(plain.Rigid()->Origin() == Vec3::Zero());
+    // The default with a wheel is the axle.
+    CHECK(Simulation(LoadScene(scene, {beds})).Rigid()->Origin() ==
+          Simulation(LoadScene(scene, {beds, "solver.rigid_origin=axle"})).Rigid()->Origin());
     Simulation axle(LoadScene(scene, {beds, "solver.rigid_origin=axle"}));
     const Vec3 o = axle.Rigid()->Origin();
     const Vec3 x = axle.Rigid()->Position(axle.Rig()->Wheel());
