@@ -1,0 +1,45 @@
+#!/usr/bin/python3
+"""tools/study_stats.py: the scatter between beds that tools/convergence and tools/validation_report
+both use, against numbers worked by hand, and the two tools agreeing on it."""
+import importlib.machinery
+import importlib.util
+import os
+import sys
+
+tools = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
+sys.path.insert(0, tools)
+import study_stats  # noqa: E402
+
+
+def check(ok, what):
+    if not ok:
+        sys.exit("FAILED: " + what)
+
+
+def close(a, b):
+    return abs(a - b) <= 1e-12 * max(1.0, abs(b))
+
+
+# 9, 10, 11: sample sd 1, mean 10 -> 0.1; a negative mean divides by its magnitude.
+check(close(study_stats.relative_sd([9, 10, 11]), 0.1), "relative sd of 9, 10, 11")
+check(close(study_stats.relative_sd(["-9", "-11"]), 2 ** 0.5 / 10), "relative sd of -9, -11 (read from text)")
+check(study_stats.relative_sd([5.0]) is None and study_stats.relative_sd([]) is None, "one value has no scatter")
+
+groups = {("1311", 0.2): [{"q": 9}, {"q": 10}, {"q": 11}], ("1311", 0.4): [{"q": 20}, {"q": 30}],
+          ("1706", 0.2): [{"q": 1}]}
+s = study_stats.scatter_between_beds(groups, ["q"])
+check(set(s["q"]) == {("1311", 0.2), ("1311", 0.4), None}, "cases on one seed are left out")
+check(close(s["q"][("1311", 0.4)], 50 ** 0.5 / 25) and close(s["q"][None], 50 ** 0.5 / 25), "the largest stands in")
+check(study_stats.scatter_between_beds({("1311", 0.2): [{"q": 1}]}, ["q"]) == {"q": {}}, "nothing repeated")
+
+# Both tools reach the same number through the module.
+loader = importlib.machinery.SourceFileLoader("convergence", os.path.join(tools, "convergence"))
+spec = importlib.util.spec_from_loader("convergence", loader)
+conv = importlib.util.module_from_spec(spec)
+loader.exec_module(conv)
+runs = {"base": {("1311", 0.2): {q: "10" for q, _ in conv.QUANTITIES}},
+        "seed2": {("1311", 0.2): {q: "11" for q, _ in conv.QUANTITIES}},
+        "dt4": {("1311", 0.2): {q: "50" for q, _ in conv.QUANTITIES}}}
+b = conv.bed_scatter(runs)
+check(all(close(b[q][("1311", 0.2)], 0.5 ** 0.5 / 10.5) for q, _ in conv.QUANTITIES), "convergence: base and seed2 only")
+print("study_stats: all checks passed")
