@@ -1,7 +1,8 @@
 # A reduced version of the paper's rig for 2-core machines: the same wheel (D = 53.49 cm,
 # 980.33 N, free to sink), the same box width (48 cm), particles, materials and time step, but a
-# 1.2 m long bin with about 27 cm of soil (5 layers), and 0.8 m of travel (x = -0.4 ... +0.4 m) averaged over
-# -0.25 ... +0.25 m. Whether its means match the full rig's within 5 % is what the convergence study
+# 1.2 m long bin with about 27 cm of soil (5 layers), and the wheel's travel from x = -0.4 m averaged over
+# -0.25 ... +0.25 m. The run stops at the window's end: nothing after it enters a result (a run on to
+# +0.4 m gave bitwise the same window means, 18 % more steps; docs/notes.md, seventh session). Whether its means match the full rig's within 5 % is what the convergence study
 # in docs/validation.md has to show; until it does, treat its numbers as the reduced rig's only.
 #
 #   tools/sweep scenes/reduced/rig.yaml --materials 1311,1706 -j 2 -o out/convergence/base
@@ -19,7 +20,7 @@ variables:
   layers: "5"               # soil layers, about 5.5 cm each when settled
   top: "0.4"                # m: height of the bin's walls
   start_x: "-0.4"           # m: wheel travel
-  end_x: "0.4"
+  end_x: "0.25"             # m: the window's end (see the top)
   window_lo: "-0.25"        # m: averaging window of the wheel's x
   window_hi: "0.25"
   time_step: "2.07e-5"      # s: the paper's (5 % of the Rayleigh step)

@@ -84,7 +84,13 @@ assert a != b, "two seeds gave the same bed"
 assert abs(float(rows[0]["net_traction_N"]) - (a + b) / 2) < 1e-9 * abs(a + b)
 assert abs(float(rows[0]["net_traction_sem_N"]) - abs(a - b) / 2) < 1e-9 * abs(a - b)
 assert abs(float(rows[0]["wall_time_s"]) - sum(float(c["wall_time_s"]) for c in cases)) < 1e-6
-print("seed repeats: mean and standard error across 2 seeds")
+# Each case's simulated time is its result's last record's (s); the seeds' row sums them.
+import h5py
+for c in cases:
+    with h5py.File(os.path.join(d, "1311", "seed_" + c["bed_seed"], "slip_+0.4000", "result.h5"), "r") as f:
+        assert float(c["simulated_time_s"]) == float(f["timeseries"]["time"][-1]) > 0, c
+assert abs(float(rows[0]["simulated_time_s"]) - sum(float(c["simulated_time_s"]) for c in cases)) < 1e-12
+print("seed repeats: mean and standard error across 2 seeds, simulated times summed")
 PY
 # A scene whose bed file does not depend on the seed cannot be repeated on seeds: a clear error.
 sed 's/_s\${bed_seed}//' "$src/tests/data/tiny_rig.yaml" > "$src/tests/data/.tiny_rig_fixed_bed.yaml.tmp"
