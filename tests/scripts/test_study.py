@@ -1,0 +1,42 @@
+#!/usr/bin/python3
+"""tools/study: its steps name the case folders their tools write (so --list counts what is finished
+and a rerun skips it), and a step name it does not know is refused by name."""
+import os
+import subprocess
+import sys
+import tempfile
+
+import h5py
+
+tools = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
+
+
+def check(ok, what):
+    if not ok:
+        sys.exit("FAILED: " + what)
+
+
+def fake_case(path, status):
+    os.makedirs(path, exist_ok=True)
+    with h5py.File(os.path.join(path, "result.h5"), "w") as f:
+        f.attrs["status"] = status
+
+
+with tempfile.TemporaryDirectory() as out:
+    fake_case(os.path.join(out, "seed2", "1311", "slip_+0.2000"), "finished")
+    fake_case(os.path.join(out, "seed3", "1311", "slip_+0.2000"), "running")  # not finished
+    fake_case(os.path.join(out, "dt4_s3", "1311", "slip_+0.2000"), "finished")
+    fake_case(os.path.join(out, "base", "1706", "slip_-0.0590"), "finished")
+    fake_case(os.path.join(out, "base", "1706", "slip_+0.5480"), "finished")
+    fake_case(os.path.join(out, "longer", "1311", "slip_+0.1000"), "finished")
+    text = subprocess.check_output([os.path.join(tools, "study"), "--list", "-o", out]).decode()
+    rows = {line.split()[0]: line.split()[1:4] for line in text.splitlines()}
+    check(rows["scatter"] == ["1", "of", "2"], "scatter: seed2 finished, seed3 running: " + text)
+    check(rows["dt4"] == ["1", "of", "3"], "dt4 on seeds 1-3 counts dt4, dt4_s2, dt4_s3: " + text)
+    check(rows["s1706"] == ["2", "of", "10"], "the paper's slips, -0.059 and 0.548 in the base folder: " + text)
+    check(rows["m1706"] == ["0", "of", "1"], "slip 0.2 of 1706 not run: " + text)
+    # 'window' is derived from 'longer' and has no folder of its own: 2 materials x 3 slips.
+    check(rows["longer"] == ["1", "of", "6"], "longer and its derived window: " + text)
+    r = subprocess.run([os.path.join(tools, "study"), "--only", "nosuch", "-o", out], capture_output=True)
+    check(r.returncode != 0 and b"unknown step 'nosuch'" in r.stderr, "an unknown step is refused by name")
+print("study: all checks passed")
