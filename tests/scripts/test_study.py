@@ -23,8 +23,9 @@ def fake_case(path, status):
 
 
 with tempfile.TemporaryDirectory() as out:
-    fake_case(os.path.join(out, "seed2", "1311", "slip_+0.2000"), "finished")
-    fake_case(os.path.join(out, "seed3", "1311", "slip_+0.2000"), "running")  # not finished
+    # The base rig's other beds are seed folders of OUT/base (tools/convergence runs them by --seeds).
+    fake_case(os.path.join(out, "base", "1311", "seed_2", "slip_+0.2000"), "finished")
+    fake_case(os.path.join(out, "base", "1311", "seed_3", "slip_+0.2000"), "running")  # not finished
     fake_case(os.path.join(out, "dt4_s3", "1311", "slip_+0.2000"), "finished")
     fake_case(os.path.join(out, "base", "1706", "slip_-0.0590"), "finished")
     fake_case(os.path.join(out, "base", "1706", "slip_+0.5480"), "finished")

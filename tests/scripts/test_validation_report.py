@@ -89,6 +89,21 @@ for variant, scale in [("base", 1.0), ("dt2", 1.02), ("dt4", 1.10), ("deeper", 1
         w.writerow(cols + sem_cols)
         w.writerow(["1311", 0.2, 100 * scale, 1, 200 * scale, 1, 0.02 * scale, 0.001, 0.2, 0.01, 980, 10, 60,
                     1.0, 2.0, 0.0002])
+# The base rig's seed 3 as tools/sweep --seeds 3 leaves it: a row of OUT/base/cases.csv (bed_seed 3)
+# beside seed 1's (bed_seed empty), read as variant seed3 and paired with nothing else.
+with open(os.path.join(conv, "base", "cases.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(cols + sem_cols + ["simulated_time_s", "seeds", "bed_seed"])
+    for seed, scale in [("", 1.0), ("3", 1.07)]:
+        w.writerow(["1311", 0.2, 100 * scale, 1, 200 * scale, 1, 0.02 * scale, 0.001, 0.2, 0.01, 980, 10, 60,
+                    1.0, 2.0, 0.0002, 10.0, 1, seed])
+subprocess.check_call([sys.executable, os.path.join(tools, "convergence"), "--report-only", "-o", conv,
+                       "--table", os.path.join(d, "convergence")])
+rows = {r["variant"]: r for r in csv.DictReader(open(os.path.join(d, "convergence.csv")))}
+check(rows["seed3"]["bed_seed"] == "3" and abs(float(rows["seed3"]["net_traction_N"]) - 107) < 1e-9,
+      "the base rig's seed 3 read from OUT/base/cases.csv")
+check(abs(float(rows["base"]["net_traction_N"]) - 100) < 1e-9, "seed 1 is the case outside a seed folder")
+os.remove(os.path.join(conv, "base", "cases.csv"))
 subprocess.check_call([sys.executable, os.path.join(tools, "convergence"), "--report-only", "-o", conv,
                        "--table", os.path.join(d, "convergence")])
 rows = {r["variant"]: r for r in csv.DictReader(open(os.path.join(d, "convergence.csv")))}
