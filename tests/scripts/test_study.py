@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """tools/study: its steps name the case folders their tools write (so --list counts what is finished
 and a rerun skips it), and a step name it does not know is refused by name."""
+import importlib.machinery
+import importlib.util
 import os
 import subprocess
 import sys
@@ -40,4 +42,15 @@ with tempfile.TemporaryDirectory() as out:
     check(rows["longer"] == ["1", "of", "6"], "longer and its derived window: " + text)
     r = subprocess.run([os.path.join(tools, "study"), "--only", "nosuch", "-o", out], capture_output=True)
     check(r.returncode != 0 and b"unknown step 'nosuch'" in r.stderr, "an unknown step is refused by name")
+# Two steps never run on one case at once: with 1311's slip sweep running, 1311 at slip 0.2 and the
+# convergence base cases (1311 and 1706 at 0.1 and 0.4) wait, and the next clear step goes instead.
+loader = importlib.machinery.SourceFileLoader("study", os.path.join(tools, "study"))
+spec = importlib.util.spec_from_loader("study", loader)
+study = importlib.util.module_from_spec(spec)
+loader.exec_module(study)
+steps = {s[0]: s for s in study.STEPS}
+todo = [steps[n] for n in ["m1311", "c1311", "m1706", "deeper"]]
+check(study.next_clear("/o", todo, [steps["s1311"]]) is steps["m1706"], "the first step clear of s1311")
+check(study.next_clear("/o", todo[:2], [steps["s1311"]]) is None, "nothing clear: wait")
+check(study.next_clear("/o", todo, []) is steps["m1311"], "nothing running: the first step")
 print("study: all checks passed")
