@@ -76,19 +76,51 @@ text = open(out).read()
 check("| paper | `scenes/paper/rig.yaml` | 1311 | 0.2 | 1 | 70000 | 0.1000 | 1600000 | 44.40 | 0.50 | 22.20 | - |"
       in text, "rig cost row")
 
-# Convergence table. Every mean has a 1 % standard error, so a change on the same bed has u = 1.41 %:
-# 2 % off is shown within 5 % (2 + 2u <= 5), 10 % off beyond it; a variant on a bed of its own
-# (deeper) also carries the 5.1 % scatter between the seed-1 and seed-2 beds and stays unresolved at 4 %.
+# Convergence table. Every mean has a 1 % standard error, so with no scatter between beds measured a
+# change has u = 1.41 %: 2 % off is shown within 5 % (2 + 2u <= 5), 10 % off beyond it.
 conv = os.path.join(d, "conv")
 sem_cols = ["net_traction_sem_N", "gross_traction_sem_N", "sinkage_sem_m"]
-for variant, scale in [("base", 1.0), ("dt2", 1.02), ("dt4", 1.10), ("deeper", 1.04), ("seed2", 0.93),
-                       ("dt4_s2", 0.93 * 1.09)]:
+
+
+def fake_variant(variant, scale):
     os.makedirs(os.path.join(conv, variant))
     with open(os.path.join(conv, variant, "summary.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(cols + sem_cols)
         w.writerow(["1311", 0.2, 100 * scale, 1, 200 * scale, 1, 0.02 * scale, 0.001, 0.2, 0.01, 980, 10, 60,
                     1.0, 2.0, 0.0002])
+
+
+def convergence_rows():
+    subprocess.check_call([sys.executable, os.path.join(tools, "convergence"), "--report-only", "-o", conv,
+                           "--table", os.path.join(d, "convergence")], stdout=subprocess.DEVNULL)
+    return {r["variant"]: r for r in csv.DictReader(open(os.path.join(d, "convergence.csv")))}
+
+
+for variant, scale in [("base", 1.0), ("dt2", 1.02), ("dt4", 1.10)]:
+    fake_variant(variant, scale)
+rows = convergence_rows()
+check(abs(float(rows["dt2"]["net_traction_N_change_u"]) - 2 ** 0.5 / 100) < 1e-4, "window-only uncertainty")
+check(rows["dt2"]["within_5pct"] == "yes" and rows["dt4"]["within_5pct"] == "no", "5 % flags")
+check(rows["base"]["within_5pct"] == "", "base is not judged")
+# A repeat on seed 2 measures the scatter between beds (5.1 % of net traction). From then on every
+# mean carries it, on its own bed (deeper) or on the base run's (dt2): two runs on one bed are
+# nearly independent samples, so dt2's 2 % is no longer shown within 5 %.
+for variant, scale in [("deeper", 1.04), ("seed2", 0.93), ("dt4_s2", 0.93 * 1.09)]:
+    fake_variant(variant, scale)
+rows = convergence_rows()
+check(abs(float(rows["deeper"]["net_traction_N_change"]) - 0.04) < 1e-9, "deeper change")
+check(rows["deeper"]["within_5pct"] == "unresolved", "a change within twice its uncertainty of 5 % is unresolved")
+check(float(rows["deeper"]["net_traction_N_change_u"]) > 0.07, "own bed carries the scatter between beds")
+check(float(rows["dt2"]["net_traction_N_change_u"]) > 0.07 and rows["dt2"]["within_5pct"] == "unresolved",
+      "the base run's bed carries it too")
+# dt4 on seed 2 is paired with the base rig on seed 2, not seed 1.
+check(abs(float(rows["dt4_s2"]["net_traction_N_change"]) - 0.09) < 1e-9 and rows["dt4_s2"]["bed_seed"] == "2",
+      "paired with the same seed")
+paired = list(csv.DictReader(open(os.path.join(d, "convergence_paired.csv"))))
+check(len(paired) == 1 and paired[0]["variant"] == "dt4" and paired[0]["seeds"] == "1,2", "paired row")
+check(abs(float(paired[0]["net_traction_N_change"]) - 0.095) < 1e-9 and paired[0]["within_5pct"] == "unresolved",
+      "paired mean change, within twice its uncertainty of 5 %")
 # The base rig's seed 3 as tools/sweep --seeds 3 leaves it: a row of OUT/base/cases.csv (bed_seed 3)
 # beside seed 1's (bed_seed empty), read as variant seed3 and paired with nothing else.
 with open(os.path.join(conv, "base", "cases.csv"), "w", newline="") as f:
@@ -97,34 +129,17 @@ with open(os.path.join(conv, "base", "cases.csv"), "w", newline="") as f:
     for seed, scale in [("", 1.0), ("3", 1.07)]:
         w.writerow(["1311", 0.2, 100 * scale, 1, 200 * scale, 1, 0.02 * scale, 0.001, 0.2, 0.01, 980, 10, 60,
                     1.0, 2.0, 0.0002, 10.0, 1, seed])
-subprocess.check_call([sys.executable, os.path.join(tools, "convergence"), "--report-only", "-o", conv,
-                       "--table", os.path.join(d, "convergence")])
-rows = {r["variant"]: r for r in csv.DictReader(open(os.path.join(d, "convergence.csv")))}
+rows = convergence_rows()
 check(rows["seed3"]["bed_seed"] == "3" and abs(float(rows["seed3"]["net_traction_N"]) - 107) < 1e-9,
       "the base rig's seed 3 read from OUT/base/cases.csv")
 check(abs(float(rows["base"]["net_traction_N"]) - 100) < 1e-9, "seed 1 is the case outside a seed folder")
 os.remove(os.path.join(conv, "base", "cases.csv"))
-subprocess.check_call([sys.executable, os.path.join(tools, "convergence"), "--report-only", "-o", conv,
-                       "--table", os.path.join(d, "convergence")])
-rows = {r["variant"]: r for r in csv.DictReader(open(os.path.join(d, "convergence.csv")))}
-check(abs(float(rows["deeper"]["net_traction_N_change"]) - 0.04) < 1e-9, "deeper change")
-check(abs(float(rows["dt2"]["net_traction_N_change_u"]) - 2 ** 0.5 / 100) < 1e-4, "same-bed uncertainty")
-check(rows["dt2"]["within_5pct"] == "yes" and rows["dt4"]["within_5pct"] == "no", "5 % flags")
-check(rows["deeper"]["within_5pct"] == "unresolved", "a change within twice its uncertainty of 5 % is unresolved")
-check(float(rows["deeper"]["net_traction_N_change_u"]) > 0.07, "own bed carries the scatter between beds")
-# dt4 on seed 2 is paired with the base rig on seed 2, not seed 1.
-check(abs(float(rows["dt4_s2"]["net_traction_N_change"]) - 0.09) < 1e-9 and rows["dt4_s2"]["bed_seed"] == "2",
-      "paired with the same seed")
-check(rows["base"]["within_5pct"] == "", "base is not judged")
-paired = list(csv.DictReader(open(os.path.join(d, "convergence_paired.csv"))))
-check(len(paired) == 1 and paired[0]["variant"] == "dt4" and paired[0]["seeds"] == "1,2", "paired row")
-check(abs(float(paired[0]["net_traction_N_change"]) - 0.095) < 1e-9 and paired[0]["within_5pct"] == "no",
-      "paired mean change")
+rows = convergence_rows()
 # A repeat on another bed seed is reported as scatter, not counted as a variant case.
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
 text = open(out).read()
 check("Scatter between bed samples (1 repeat of base cases" in text and "net traction 7.0 %" in text, "seed scatter")
-check("Of 4 variant runs, 1 are shown to move every mean by at most 5 %, 2 to move some mean by more, and 1 are "
+check("Of 4 variant runs, 0 are shown to move every mean by at most 5 %, 0 to move some mean by more, and 4 are "
       "unresolved" in text, "seed repeats are not variant cases")
 # With that scatter between beds (5.1 % relative standard deviation of net traction), the 1311 -> 1706
 # fall of net traction (-2 N of 30 N, one bed each) is no longer told apart from it, while the
