@@ -121,6 +121,9 @@ paired = list(csv.DictReader(open(os.path.join(d, "convergence_paired.csv"))))
 check(len(paired) == 1 and paired[0]["variant"] == "dt4" and paired[0]["seeds"] == "1,2", "paired row")
 check(abs(float(paired[0]["net_traction_N_change"]) - 0.095) < 1e-9 and paired[0]["within_5pct"] == "unresolved",
       "paired mean change, within twice its uncertainty of 5 %")
+# Seeds it would take at least: (2 sigma / 5 %)^2 with sigma = u sqrt(2) for two seeds.
+need = (2 * float(paired[0]["net_traction_N_change_u"]) * 2 ** 0.5 / 0.05) ** 2
+check(abs(int(paired[0]["net_traction_N_pairs_needed"]) - need) <= 1 and need > 2, "pairs needed")
 # The base rig's seed 3 as tools/sweep --seeds 3 leaves it: a row of OUT/base/cases.csv (bed_seed 3)
 # beside seed 1's (bed_seed empty), read as variant seed3 and paired with nothing else.
 with open(os.path.join(conv, "base", "cases.csv"), "w", newline="") as f:
