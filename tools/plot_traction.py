@@ -94,7 +94,12 @@ def main():
             err = [p[k + 4] for p in pts]
             ax.errorbar([100 * p[0] for p in pts], [p[k + 1] for p in pts],
                         yerr=err if any(e == e for e in err) else None, fmt="o-", capsize=3, label=material)
+    # Every figure spans at least the paper's slips (-5.9 ... 54.8 %), so figures of partial sweeps
+    # compare with each other and with Figs. 6-8, and a sweep of one slip is not zoomed to round-off.
+    xs = [100 * p[0] for pts in rows.values() for p in pts]
+    lo, hi = min(xs + [-5.9]), max(xs + [54.8])
     for ax, label in zip(axes, labels):
+        ax.set_xlim(lo - 3, hi + 3)
         ax.set_xlabel("slip (%)")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
