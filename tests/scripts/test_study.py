@@ -53,4 +53,27 @@ todo = [steps[n] for n in ["m1311", "c1311", "m1706", "deeper"]]
 check(study.next_clear("/o", todo, [steps["s1311"]]) is steps["m1706"], "the first step clear of s1311")
 check(study.next_clear("/o", todo[:2], [steps["s1311"]]) is None, "nothing clear: wait")
 check(study.next_clear("/o", todo, []) is steps["m1311"], "nothing running: the first step")
+# The scheduler end to end, with each step's tool replaced by a script that leaves its cases
+# finished: every step asked for runs once, s1301 (which holds m1301's case) after m1301, and the
+# tables are refreshed after each step.
+with tempfile.TemporaryDirectory() as out:
+    maker = ("import h5py, os, sys\n"
+             "for c in sys.argv[1:]:\n"
+             "    os.makedirs(c, exist_ok=True)\n"
+             "    h5py.File(os.path.join(c, 'result.h5'), 'w').attrs['status'] = b'finished'\n")
+    started, refreshed = [], []
+
+    def fake_command(o, step):
+        started.append(step[0])
+        return [sys.executable, "-c", maker] + study.case_dirs(o, step)
+
+    study.command = fake_command
+    study.refresh = lambda o, report: refreshed.append(o)
+    sys.argv = ["study", "--only", "s1301,m1301,m1636", "-j", "2", "-o", out]
+    study.main()
+    check(started[:2] == ["m1301", "m1636"] and started[2] == "s1301" and len(started) == 3,
+          "steps in the study's order, s1301 after m1301: %s" % started)
+    check(len(refreshed) == 3, "tables refreshed after each step")
+    check(all(study.finished(c) for n in ("m1301", "m1636", "s1301") for c in study.case_dirs(out, steps[n])),
+          "every case of the steps finished")
 print("study: all checks passed")
