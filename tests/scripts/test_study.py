@@ -34,7 +34,7 @@ with tempfile.TemporaryDirectory() as out:
     fake_case(os.path.join(out, "longer", "1311", "slip_+0.1000"), "finished")
     text = subprocess.check_output([os.path.join(tools, "study"), "--list", "-o", out]).decode()
     rows = {line.split()[0]: line.split()[1:4] for line in text.splitlines()}
-    check(rows["scatter"] == ["1", "of", "2"], "scatter: seed2 finished, seed3 running: " + text)
+    check(rows["scatter"] == ["1", "of", "4"], "scatter (1311 and 1706): seed2 of 1311 finished, seed3 running: " + text)
     check(rows["dt4"] == ["1", "of", "3"], "dt4 on seeds 1-3 counts dt4, dt4_s2, dt4_s3: " + text)
     check(rows["s1706"] == ["2", "of", "10"], "the paper's slips, -0.059 and 0.548 in the base folder: " + text)
     check(rows["m1706"] == ["0", "of", "1"], "slip 0.2 of 1706 not run: " + text)
