@@ -14,6 +14,8 @@ means; across seeds for rows averaged over bed seeds). SI units.
 import argparse
 import collections
 import csv
+import os
+import sys
 
 import h5py
 import matplotlib
@@ -23,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 NAN = float("nan")
+QUANTITY_KEYS = ["net_traction_N", "gross_traction_N", "sinkage_m"]
 
 
 def number(text):
@@ -81,11 +84,14 @@ def main():
         rows = {m: v for m, v in rows.items() if m in keep}
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
     if a.reference:
-        with open(a.reference) as f:
-            ref = sorted((float(r["slip"]), float(r["net_traction_N"]), float(r["gross_traction_N"]),
-                          float(r["sinkage_m"])) for r in csv.DictReader(f))
-        for k, ax in enumerate(axes):
-            ax.plot([100 * p[0] for p in ref], [p[k + 1] for p in ref], "ks--", label="reference")
+        # The reference CSV is tools/r2.py's, read (and checked) the same way; empty cells are left out.
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import r2
+        ref = sorted(r2.read_table(a.reference, ["slip"] + QUANTITY_KEYS, optional=QUANTITY_KEYS),
+                     key=lambda r: r["slip"])
+        for key, ax in zip(QUANTITY_KEYS, axes):
+            pts = [(100 * r["slip"], r[key]) for r in ref if r[key] is not None]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "ks--", label="reference")
     labels = ["net traction (N)", "gross traction (N)", "sinkage (m)"]
     for material, pts in sorted(rows.items()):
         pts.sort()

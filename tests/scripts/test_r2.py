@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """tools/r2.py against hand-checkable cases: a curve through the reference points gives R^2 = 1, a
-flat curve at the reference mean gives 0, and points outside the simulated range are left out."""
+flat curve at the reference mean gives 0, points outside the simulated range and empty cells are left
+out, and a malformed reference is refused naming its file, line and column. tools/plot_traction.py
+draws the same reference CSV."""
 import csv
 import os
 import subprocess
@@ -31,6 +33,54 @@ rows = {r["material"]: r for r in csv.DictReader(open(os.path.join(d, "r2.csv"))
 for q in ["net_traction_N", "gross_traction_N", "sinkage_m"]:
     assert abs(float(rows["A"][q]) - 1.0) < 1e-12, rows["A"]
     assert abs(float(rows["B"][q]) - 0.0) < 1e-12, rows["B"]
-assert rows["A"]["reference_points_used"] == "2", rows["A"]
+assert rows["A"]["net_traction_N_points_used"] == "2", rows["A"]
 assert os.path.exists(os.path.join(d, "r2.md"))
-print("r2.py: R^2 = 1 for an exact curve, 0 for the mean, out-of-range points left out")
+
+# Sinkage measured at three slips only, one of them off curve A: an empty cell leaves that point out
+# of sinkage alone. Curve A: sinkage 200 slip; reference sinkage 0, 40, 200 at slips 0, 0.25, 0.75
+# (A's 0, 50, 150): mean 80, total 6400 + 1600 + 14400 = 22400, residual 100 + 2500 = 2600.
+with open(os.path.join(d, "ref_gaps.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(["slip", "net_traction_N", "gross_traction_N", "sinkage_m"])
+    w.writerow([0.0, 0.0, 0.0, 0.0])
+    w.writerow([0.25, 25, 25, 40])
+    w.writerow([0.5, 50, 50, ""])
+    w.writerow([0.75, 75, 75, 200])
+subprocess.check_call([sys.executable, tool, os.path.join(d, "summary.csv"), os.path.join(d, "ref_gaps.csv"),
+                       "-o", os.path.join(d, "r2_gaps")], stdout=subprocess.DEVNULL)
+rows = {r["material"]: r for r in csv.DictReader(open(os.path.join(d, "r2_gaps.csv")))}
+assert abs(float(rows["A"]["net_traction_N"]) - 1.0) < 1e-12, rows["A"]
+assert abs(float(rows["A"]["sinkage_m"]) - (1 - 2600 / 22400)) < 1e-12, rows["A"]
+assert rows["A"]["net_traction_N_points_used"] == "4" and rows["A"]["sinkage_m_points_used"] == "3", rows["A"]
+
+# Malformed references: refused with the file, the line (or the missing column) and the expected form.
+bad = {"letters.csv": "slip,net_traction_N,gross_traction_N,sinkage_m\n0.1,12,20,0.01\n0.2,abc,30,0.02\n",
+       "column.csv": "slip,net_traction,gross_traction_N,sinkage_m\n0.1,12,20,0.01\n",
+       "noslip.csv": "slip,net_traction_N,gross_traction_N,sinkage_m\n,12,20,0.01\n",
+       "empty.csv": "slip,net_traction_N,gross_traction_N,sinkage_m\n"}
+expect = {"letters.csv": ["line 3", "column net_traction_N", "'abc'", "finite number"],
+          "column.csv": ["missing column(s) net_traction_N", "slip,net_traction_N,gross_traction_N,sinkage_m"],
+          "noslip.csv": ["line 2", "column slip", "finite number"],
+          "empty.csv": ["no data rows"]}
+for name, text in bad.items():
+    path = os.path.join(d, name)
+    with open(path, "w") as f:
+        f.write(text)
+    p = subprocess.run([sys.executable, tool, os.path.join(d, "summary.csv"), path, "-o", os.path.join(d, "x")],
+                       capture_output=True, text=True)
+    assert p.returncode != 0 and "Traceback" not in p.stderr, (name, p.stderr)
+    assert p.stderr.startswith(path), (name, p.stderr)
+    for word in expect[name]:
+        assert word in p.stderr, (name, word, p.stderr)
+
+# The plot tool reads the same CSV, gaps included, and refuses the same malformed file.
+plot = os.path.join(here, "..", "..", "tools", "plot_traction.py")
+png = os.path.join(d, "plot.png")
+subprocess.check_call([sys.executable, plot, os.path.join(d, "summary.csv"), "--reference",
+                       os.path.join(d, "ref_gaps.csv"), "-o", png], stdout=subprocess.DEVNULL)
+assert os.path.getsize(png) > 1000
+p = subprocess.run([sys.executable, plot, os.path.join(d, "summary.csv"), "--reference",
+                    os.path.join(d, "letters.csv"), "-o", png], capture_output=True, text=True)
+assert p.returncode != 0 and "line 3" in p.stderr and "Traceback" not in p.stderr, p.stderr
+print("r2.py: R^2 = 1 for an exact curve, 0 for the mean, out-of-range points and empty cells left out, "
+      "malformed references refused; plot_traction.py draws the same reference")
