@@ -34,14 +34,29 @@ void HertzMindlinJkrModel::Compute(const ContactBatch& b) const
         bool bonded = false;
         if (c.gamma > 0)
         {
-            // A bond forms at touch and lasts until the a(delta) branch ends (Eq. 13).
-            const parts::Jkr jkr(c.gamma, c.Estar, R);
-            bonded = delta > 0 || (hist[3] != 0 && delta >= jkr.deltaCrit);
+            // A bond forms at touch and lasts until the a(delta) branch ends (Eq. 13). hist[3] holds
+            // sqrt(a) of the step before (0: no bond), Newton's start for this step's root.
+            const Real cj = std::sqrt(kPi * c.gamma / c.Estar);
+            Real s = 0;
+            if (delta > 0)
+            {
+                // In compression s^3 > 2 c R*, well right of the fold (s^3 = c R* / 2): no clamp,
+                // and the fold and break point are not needed.
+                bonded = true;
+                s = parts::Jkr::RootOfA(delta, cj, R, hist[3]);
+            }
+            else if (hist[3] != 0)
+            {
+                const parts::Jkr jkr(c.gamma, c.Estar, R);
+                bonded = delta >= jkr.deltaCrit;
+                if (bonded) s = std::max(parts::Jkr::RootOfA(delta, cj, R, hist[3]), std::sqrt(jkr.aCrit));
+            }
             if (bonded)
             {
-                a = jkr.ContactRadius(delta, R);
-                Fel = parts::Jkr::Force(a, c.gamma, c.Estar, R);
+                a = s * s;
+                Fel = parts::Jkr::ForceFromRoot(s, c.gamma, c.Estar, R);
                 load = parts::Jkr::RepulsivePart(a, c.Estar, R);
+                hist[3] = s;
             }
         }
         else if (delta > 0)
@@ -59,7 +74,7 @@ void HertzMindlinJkrModel::Compute(const ContactBatch& b) const
             b.touching[k] = 0;
             continue;
         }
-        hist[3] = 1;
+        if (c.gamma <= 0) hist[3] = 1;
         const Vec3& n = b.normal[k];
         const Vec3& v = b.relativeVelocity[k];
         const Real vn = n.dot(v);

@@ -17,8 +17,9 @@ struct HertzMindlinJkrSettings
 /// JKR contacts form at geometric touch (delta = 0) and persist while separating until
 /// delta = deltaCrit < 0, where the stable a(delta) branch of Eq. 13 ends. The Coulomb and rolling
 /// limits use the repulsive part 4 E* a^3 / (3 R*) of Eq. 12, and the stiffnesses of Eqs. 7 and 9 are
-/// evaluated with the JKR contact radius a. History: tangential displacement (3, m) and a bonded
-/// flag (1).
+/// evaluated with the JKR contact radius a. History: tangential displacement (3, m) and the bond
+/// (1): sqrt(a) of the last step (m^(1/2)) for a cohesive pair, where it starts the next step's
+/// Newton solve, 1 for a touching pair without cohesion, 0 for no bond.
 class HertzMindlinJkrModel : public ContactModel
 {
 public:

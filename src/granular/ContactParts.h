@@ -119,10 +119,32 @@ struct Jkr
     /// Contact radius a(delta) on the stable branch a >= aCrit, for delta >= deltaCrit (m).
     Real ContactRadius(Real delta, Real Rstar) const
     {
-        // Solve f(s) = s^4/R* - 2 c s - delta = 0 for s = sqrt(a). f is convex, so Newton from a point
-        // right of the root converges monotonically. s0 satisfies s0^4 >= 2 R* delta and
-        // s0^3 >= 4 c R*, which gives f(s0) >= 0.
-        Real s = std::max(std::pow(2.0 * Rstar * std::max(delta, 0.0), 0.25), std::cbrt(4.0 * c * Rstar));
+        const Real s = std::max(RootOfA(delta, c, Rstar, 0.0), std::sqrt(aCrit));
+        return s * s;
+    }
+
+    /// s = sqrt(a) (m^(1/2)) on the stable branch: the root of f(s) = s^4/R* - 2 c s - delta right of
+    /// the fold f'(s) = 0 (Eq. 13 in s), for delta >= deltaCrit. Newton starts from `guess`, a
+    /// contact's root of the step before, when that lies right of the fold (two or three steps
+    /// instead of five to seven), else from a point right of the root. Below sqrt(aCrit) only where
+    /// delta is within round-off of deltaCrit; callers clamp there.
+    static Real RootOfA(Real delta, Real c, Real Rstar, Real guess)
+    {
+        // f is convex for s > 0, so Newton from a point right of the root converges monotonically,
+        // and one step from a point left of it where f' > 0 lands right of it. Cold start s0:
+        // s0^4 >= 2 R* delta and s0^3 >= 4 c R*, which gives f(s0) >= 0.
+        Real s = 0;
+        if (guess > 0 && guess * guess < Rstar)
+        {
+            const Real g3 = guess * guess * guess;
+            const Real f = g3 * guess / Rstar - 2.0 * c * guess - delta;
+            const Real fp = 4.0 * g3 / Rstar - 2.0 * c;
+            if (fp > 0) s = f >= 0 ? guess : guess - f / fp;
+            // A step that far means the guess sat near the fold, where Newton is slow: start cold.
+            if (s > 1.25 * guess) s = 0;
+        }
+        if (s == 0)
+            s = std::max(std::pow(2.0 * Rstar * std::max(delta, 0.0), 0.25), std::cbrt(4.0 * c * Rstar));
         for (int it = 0; it < 60; ++it)
         {
             const Real s3 = s * s * s;
@@ -133,8 +155,7 @@ struct Jkr
             s -= step;
             if (std::abs(step) <= 1e-15 * s) break;
         }
-        const Real sMin = std::sqrt(aCrit);
-        return s < sMin ? aCrit : s * s;
+        return s;
     }
 
     /// JKR normal force, Eq. 12 (N, positive repulsive): -4 sqrt(pi gamma E*) a^(3/2) + 4 E* a^3 / (3 R*).
@@ -142,6 +163,13 @@ struct Jkr
     {
         return -4.0 * std::sqrt(kPi * gamma * Estar) * a * std::sqrt(a) +
                4.0 * Estar * a * a * a / (3.0 * Rstar);
+    }
+
+    /// Eq. 12 from s = sqrt(a) (m^(1/2)), which spares the square root of a (N, positive repulsive).
+    static Real ForceFromRoot(Real s, Real gamma, Real Estar, Real Rstar)
+    {
+        const Real a = s * s;
+        return -4.0 * std::sqrt(kPi * gamma * Estar) * a * s + 4.0 * Estar * a * a * a / (3.0 * Rstar);
     }
 
     /// Repulsive part of Eq. 12, 4 E* a^3 / (3 R*) (N); the friction limit uses it.

@@ -66,6 +66,48 @@ TEST_CASE("JKR force-overlap curve matches Eqs. 12-13 at several points", "[jkr]
     }
 }
 
+TEST_CASE("JKR contact radius: Newton from the last step's root finds the cold start's root", "[jkr]")
+{
+    // The model starts each step's solve of Eq. 13 from the contact's root of the step before. Any
+    // start, near or far, either side of the root, at the fold or implausible, must give the same
+    // root as the cold start (to round-off) and as bisection.
+    const PairCoeffs c = Coeffs();
+    const Real Rstar = kR / 2;
+    const parts::Jkr jkr(kGamma, c.Estar, Rstar);
+    const Real sFold = std::sqrt(jkr.aCrit);
+    for (Real delta : {3e-4, 1e-4, 1e-5, 1e-7, 0.0, 0.5 * jkr.deltaCrit, 0.99 * jkr.deltaCrit})
+    {
+        const Real cold = std::max(parts::Jkr::RootOfA(delta, jkr.c, Rstar, 0.0), sFold);
+        const Real sBisect = std::sqrt(ContactRadiusBisect(delta, c.Estar, Rstar));
+        CHECK(cold == Approx(sBisect).epsilon(1e-12));
+        for (Real guess : {cold * (1 + 1e-9), cold * (1 - 1e-9), cold * 1.01, cold * 0.99, cold * 1.2,
+                           cold * 0.8, cold * 3.0, sFold, 1.001 * sFold, 1.0, -1.0})
+        {
+            INFO("delta = " << delta << ", guess = " << guess << ", root = " << cold);
+            const Real warm = std::max(parts::Jkr::RootOfA(delta, jkr.c, Rstar, guess), sFold);
+            CHECK(warm == Approx(cold).epsilon(1e-14));
+        }
+    }
+    // The model keeps sqrt(a) in its history and reads it back the next step: a slow load cycle
+    // through compression and tension gives Eq. 12 at every step.
+    HertzMindlinJkrModel model;
+    std::vector<Real> hist(4, 0.0);
+    bool touching = false;
+    const int steps = 400;
+    for (int k = 1; k <= steps; ++k)
+    {
+        // From 1e-4 m of overlap out to 0.9 deltaCrit and back.
+        const Real mid = 0.5 * (1e-4 + 0.9 * jkr.deltaCrit), amp = 0.5 * (1e-4 - 0.9 * jkr.deltaCrit);
+        const Real delta = mid + amp * std::cos(2 * kPi * k / steps);
+        const Real f = ModelForce(model, c, delta, Rstar, hist, touching);
+        const Real a = ContactRadiusBisect(delta, c.Estar, Rstar);
+        INFO("step " << k << ", delta = " << delta);
+        REQUIRE(touching);
+        CHECK(hist[3] == Approx(std::sqrt(a)).epsilon(1e-12));
+        CHECK(f == Approx(parts::Jkr::Force(a, kGamma, c.Estar, Rstar)).epsilon(1e-9).margin(1e-12));
+    }
+}
+
 TEST_CASE("JKR: bond forms at touch, persists past it, breaks at delta_c with -(5/3) pi gamma R*", "[jkr]")
 {
     const PairCoeffs c = Coeffs();
