@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """tools/study: its steps name the case folders their tools write (so --list counts what is finished
-and a rerun skips it), and a step name it does not know is refused by name."""
+and a rerun skips it), their command lines parse with their tools' own parsers, and a step name it
+does not know is refused by name."""
 import importlib.machinery
 import importlib.util
 import os
@@ -53,6 +54,21 @@ todo = [steps[n] for n in ["m1311", "c1311", "m1706", "deeper"]]
 check(study.next_clear("/o", todo, [steps["s1311"]]) is steps["m1706"], "the first step clear of s1311")
 check(study.next_clear("/o", todo[:2], [steps["s1311"]]) is None, "nothing clear: wait")
 check(study.next_clear("/o", todo, []) is steps["m1311"], "nothing running: the first step")
+# Every step's real command line parses with its tool's own parser, and asks for the cases the step
+# counts: the paper's slips start with "-0.059", which argparse takes for an option unless the value
+# is joined to its flag (the seventh session's study skipped its slip sweeps for that).
+for name, step in steps.items():
+    cmd = study.command("/o", step)
+    tool = study.tool_module(os.path.basename(cmd[0]))
+    try:
+        a = tool.parser().parse_args(cmd[1:])
+    except SystemExit:
+        check(False, "step %s: its tool refuses its command line %s" % (name, cmd))
+    slips = [float(x) for x in study.arg(step[3], "--slips").split(",")]
+    check([float(x) for x in a.slips.split(",")] == slips and a.materials == study.arg(step[3], "--materials"),
+          "step %s: its tool reads the step's slips and materials: %s" % (name, cmd))
+check([float(x) for x in study.arg(steps["s1311"][3], "--slips").split(",")][0] == -0.059,
+      "the slip sweeps start at the paper's -5.9 %")
 # The scheduler end to end, with each step's tool replaced by a script that leaves its cases
 # finished: every step asked for runs once, s1301 (which holds m1301's case) after m1301, and the
 # tables are refreshed after each step.
