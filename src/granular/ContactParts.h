@@ -130,32 +130,44 @@ struct Jkr
     /// delta is within round-off of deltaCrit; callers clamp there.
     static Real RootOfA(Real delta, Real c, Real Rstar, Real guess)
     {
-        // f is convex for s > 0, so Newton from a point right of the root converges monotonically,
-        // and one step from a point left of it where f' > 0 lands right of it. Cold start s0:
-        // s0^4 >= 2 R* delta and s0^3 >= 4 c R*, which gives f(s0) >= 0.
+        // Solved as g(s) = R* f(s) = s^4 - 2 c R* s - R* delta, one division per Newton step. g is
+        // convex for s > 0, so Newton from a point right of the root converges monotonically, and
+        // one step from a point left of it where g' > 0 lands right of it. Cold start s0:
+        // s0^4 >= 2 R* delta and s0^3 >= 4 c R*, which gives g(s0) >= 0.
+        const Real twoCR = 2.0 * c * Rstar, Rdelta = Rstar * delta;
         Real s = 0;
         if (guess > 0 && guess * guess < Rstar)
         {
             const Real g3 = guess * guess * guess;
-            const Real f = g3 * guess / Rstar - 2.0 * c * guess - delta;
-            const Real fp = 4.0 * g3 / Rstar - 2.0 * c;
-            if (fp > 0) s = f >= 0 ? guess : guess - f / fp;
+            const Real g = g3 * guess - twoCR * guess - Rdelta;
+            const Real gp = 4.0 * g3 - twoCR;
+            if (gp > 0) s = g >= 0 ? guess : guess - g / gp;
             // A step that far means the guess sat near the fold, where Newton is slow: start cold.
             if (s > 1.25 * guess) s = 0;
         }
-        if (s == 0)
-            s = std::max(std::pow(2.0 * Rstar * std::max(delta, 0.0), 0.25), std::cbrt(4.0 * c * Rstar));
+        if (s == 0) s = std::max(std::pow(2.0 * Rstar * std::max(delta, 0.0), 0.25), std::cbrt(2.0 * twoCR));
+        // In compression s^3 > 2 c R*, where g' > 3 s^3 and Newton's next error is below 2 (step/s)^2
+        // of s: a step under 1e-8 s leaves the root exact to round-off. Near the fold (tension) the
+        // bound fails, so there the steps must shrink to round-off themselves.
+        const Real tol = delta > 0 ? 1e-8 : 1e-15;
         for (int it = 0; it < 60; ++it)
         {
             const Real s3 = s * s * s;
-            const Real f = s3 * s / Rstar - 2.0 * c * s - delta;
-            const Real fp = 4.0 * s3 / Rstar - 2.0 * c;
-            if (fp <= 0) break;
-            const Real step = f / fp;
+            const Real gp = 4.0 * s3 - twoCR;
+            if (gp <= 0) break;
+            const Real step = (s3 * s - twoCR * s - Rdelta) / gp;
             s -= step;
-            if (std::abs(step) <= 1e-15 * s) break;
+            if (std::abs(step) <= tol * s) break;
         }
         return s;
+    }
+
+    /// Eq. 12 from s = sqrt(a) (m^(1/2)), with pull = 4 sqrt(pi gamma E*) (PairCoeffs::jkrPull), which
+    /// spares the square roots (N, positive repulsive).
+    static Real ForceFromRoot(Real s, Real pull, Real Estar, Real Rstar)
+    {
+        const Real a = s * s;
+        return -pull * a * s + 4.0 * Estar * a * a * a / (3.0 * Rstar);
     }
 
     /// JKR normal force, Eq. 12 (N, positive repulsive): -4 sqrt(pi gamma E*) a^(3/2) + 4 E* a^3 / (3 R*).
@@ -163,13 +175,6 @@ struct Jkr
     {
         return -4.0 * std::sqrt(kPi * gamma * Estar) * a * std::sqrt(a) +
                4.0 * Estar * a * a * a / (3.0 * Rstar);
-    }
-
-    /// Eq. 12 from s = sqrt(a) (m^(1/2)), which spares the square root of a (N, positive repulsive).
-    static Real ForceFromRoot(Real s, Real gamma, Real Estar, Real Rstar)
-    {
-        const Real a = s * s;
-        return -4.0 * std::sqrt(kPi * gamma * Estar) * a * s + 4.0 * Estar * a * a * a / (3.0 * Rstar);
     }
 
     /// Repulsive part of Eq. 12, 4 E* a^3 / (3 R*) (N); the friction limit uses it.

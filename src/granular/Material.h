@@ -34,14 +34,16 @@ struct PairProps
 /// Derived per-pair constants the contact laws read in their inner loop.
 struct PairCoeffs
 {
-    Real Estar = 0; ///< equivalent Young's modulus E*, Pa (Eq. 3)
-    Real Gstar = 0; ///< equivalent shear modulus G*, Pa: 1/G* = (2-nu1)/G1 + (2-nu2)/G2 (Mindlin)
-    Real beta = 0;  ///< damping ratio of Eq. 6, -ln e / sqrt(ln^2 e + pi^2), dimensionless, >= 0
-    Real dampN = 0; ///< 2 sqrt(5/6) beta sqrt(2 E*): c_n = dampN sqrt(a m*) (Eqs. 4, 7), sqrt(N/m) per m
-    Real dampT = 0; ///< 2 sqrt(5/6) beta sqrt(8 G*): c_t = dampT sqrt(a m*) (Eqs. 9, 10)
-    Real mus = 0;   ///< static friction coefficient
-    Real mur = 0;   ///< rolling friction coefficient
-    Real gamma = 0; ///< JKR surface energy, J/m^2
+    Real Estar = 0;   ///< equivalent Young's modulus E*, Pa (Eq. 3)
+    Real Gstar = 0;   ///< equivalent shear modulus G*, Pa: 1/G* = (2-nu1)/G1 + (2-nu2)/G2 (Mindlin)
+    Real beta = 0;    ///< damping ratio of Eq. 6, -ln e / sqrt(ln^2 e + pi^2), dimensionless, >= 0
+    Real dampN = 0;   ///< 2 sqrt(5/6) beta sqrt(2 E*): c_n = dampN sqrt(a m*) (Eqs. 4, 7), sqrt(N/m) per m
+    Real dampT = 0;   ///< 2 sqrt(5/6) beta sqrt(8 G*): c_t = dampT sqrt(a m*) (Eqs. 9, 10)
+    Real mus = 0;     ///< static friction coefficient
+    Real mur = 0;     ///< rolling friction coefficient
+    Real gamma = 0;   ///< JKR surface energy, J/m^2
+    Real jkrC = 0;    ///< sqrt(pi gamma / E*) of Eq. 13, m^(1/2) (0 without cohesion)
+    Real jkrPull = 0; ///< 4 sqrt(pi gamma E*), the attractive coefficient of Eq. 12, N/m^(3/2)
     PairProps props;
 };
 
