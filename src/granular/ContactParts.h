@@ -10,8 +10,6 @@
 namespace grit::parts
 {
 
-constexpr Real kSqrt5over6 = 0.91287092917527685576; // sqrt(5/6), Eqs. 4 and 10
-
 /// Hertz normal force, Eq. 1: F = 4/3 E* sqrt(R*) delta^(3/2) (N); delta > 0 (m).
 inline Real HertzForce(Real Estar, Real Rstar, Real delta)
 {
@@ -24,23 +22,10 @@ inline Real HertzContactRadius(Real Rstar, Real delta)
     return std::sqrt(Rstar * delta);
 }
 
-/// Normal stiffness Eq. 7 written with the contact radius: S_n = 2 E* a (N/m).
-inline Real NormalStiffness(Real Estar, Real a)
-{
-    return 2.0 * Estar * a;
-}
-
 /// Tangential stiffness Eq. 9 written with the contact radius: S_t = 8 G* a (N/m).
 inline Real TangentialStiffness(Real Gstar, Real a)
 {
     return 8.0 * Gstar * a;
-}
-
-/// Viscoelastic damping coefficient of Eqs. 4 and 10: c = 2 sqrt(5/6) beta sqrt(S m*) (N s/m);
-/// the damping force is -c v_rel.
-inline Real DampingCoefficient(Real beta, Real stiffness, Real mstar)
-{
-    return 2.0 * kSqrt5over6 * beta * std::sqrt(stiffness * mstar);
 }
 
 /// Mindlin tangential spring with history (Eqs. 8-10) and the Coulomb limit.
@@ -168,13 +153,6 @@ struct Jkr
     {
         const Real a = s * s;
         return -pull * a * s + 4.0 * Estar * a * a * a / (3.0 * Rstar);
-    }
-
-    /// JKR normal force, Eq. 12 (N, positive repulsive): -4 sqrt(pi gamma E*) a^(3/2) + 4 E* a^3 / (3 R*).
-    static Real Force(Real a, Real gamma, Real Estar, Real Rstar)
-    {
-        return -4.0 * std::sqrt(kPi * gamma * Estar) * a * std::sqrt(a) +
-               4.0 * Estar * a * a * a / (3.0 * Rstar);
     }
 
     /// Repulsive part of Eq. 12, 4 E* a^3 / (3 R*) (N); the friction limit uses it.

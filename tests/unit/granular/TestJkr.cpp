@@ -104,7 +104,9 @@ TEST_CASE("JKR contact radius: Newton from the last step's root finds the cold s
         INFO("step " << k << ", delta = " << delta);
         REQUIRE(touching);
         CHECK(hist[3] == Approx(std::sqrt(a)).epsilon(1e-12));
-        CHECK(f == Approx(parts::Jkr::Force(a, kGamma, c.Estar, Rstar)).epsilon(1e-9).margin(1e-12));
+        const Real want =
+            -4 * std::sqrt(kPi * kGamma * c.Estar) * std::pow(a, 1.5) + 4 * c.Estar * a * a * a / (3 * Rstar);
+        CHECK(f == Approx(want).epsilon(1e-9).margin(1e-12));
     }
 }
 
