@@ -59,6 +59,7 @@ CheckpointData Capture(Simulation& sim, const std::string& resultPath, std::size
     CheckpointData d;
     d.wallSeconds = wallSeconds;
     d.sceneText = sim.GetScene().resolvedText;
+    d.bed = sim.Bed() ? BedFingerprint(*sim.Bed()) : std::string();
     d.resultPath = resultPath;
     d.records = records;
     d.world = sim.Soil().SaveCheckpoint();
@@ -116,6 +117,14 @@ RunOutcome RunScene(const RunOptions& opt)
         Require(cp.sceneText == scene.resolvedText, opt.resume,
                 ": the checkpoint was written by a different scene "
                 "(after includes, --set overrides and variables); resume with the same scene and overrides");
+        // The scene names its bed by file; the fingerprint says whether that file still holds the bed
+        // the run started from (a bed rebuilt since would give the run a new surface height).
+        const std::string bed = sim.Bed() ? BedFingerprint(*sim.Bed()) : std::string();
+        Require(cp.bed == bed, opt.resume, ": the checkpoint ",
+                cp.bed.empty() ? std::string("does not record its bed (written before checkpoints did)")
+                               : "was made on bed " + cp.bed,
+                ", and bed.file now holds ", bed.empty() ? std::string("no bed") : "bed " + bed,
+                ": run the case again from the start, without --resume");
         sim.Soil().RestoreCheckpoint(cp.world);
         if (sim.Rigid()) sim.Rigid()->LoadState(cp.rigid);
         sim.LoadCouplingState(cp.rig);
@@ -146,6 +155,13 @@ RunOutcome RunScene(const RunOptions& opt)
         info.threads = GetThreadCount();
         info.timeStep = sim.Soil().TimeStep();
         info.rayleighFraction = sim.RayleighFraction();
+        if (const SavedBed* b = sim.Bed())
+        {
+            info.bed = BedFingerprint(*b);
+            info.bedBuilder = b->builder;
+            info.bedSlopeX = b->slopeX;
+            info.bedSlopeY = b->slopeY;
+        }
         result = std::make_unique<ResultFile>(out.resultPath, sim.Columns(), info);
         sim.Sample(row);
         result->Add(row);

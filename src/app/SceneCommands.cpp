@@ -29,7 +29,7 @@ const char* kRunHelp =
 const char* kBedHelp =
     "usage: grit bed SCENE [--set k=v]... [--threads N] [--force]\n"
     "  Builds the scene's bed (bed section) and saves it to bed.file, printing its particle\n"
-    "  count, bulk density, surface height and flatness. An existing file is kept unless\n"
+    "  count, bulk density, surface height, flatness and slopes. An existing file is kept unless\n"
     "  --force. Exit codes as grit run.";
 const char* kCheckHelp =
     "usage: grit check SCENE [--set k=v]...\n"
@@ -181,11 +181,10 @@ int BedMain(int argc, char** argv)
                        if (std::filesystem::exists(s.bed->file) && !a.force)
                        {
                            // An existing file is only this scene's bed if it was built from the same
-                           // 'bed' section; another one is refused here as it would be by `grit run`.
+                           // 'bed' section by this builder; another one is refused as by `grit run`.
                            const SavedBed old = LoadBed(s.bed->file);
-                           Require(old.section == s.bed->sectionText, s.file, ": bed.file: '", s.bed->file,
-                                   "' was built from a different 'bed' section; delete it, point bed.file "
-                                   "elsewhere, or rebuild it with --force");
+                           RequireSameBed(s, old,
+                                          "delete it, point bed.file elsewhere, or rebuild it with --force");
                            std::printf("bed %s exists: %s (use --force to rebuild)\n", s.bed->file.c_str(),
                                        DescribeBed(old).c_str());
                            return kExitOk;

@@ -45,29 +45,57 @@ std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
             "lattice fill: scale range must satisfy 0 < min <= max");
     Require(f.scale.scales.size() == f.scale.weights.size(), "lattice fill: one weight per discrete scale");
     const ClumpTemplate& t = world.Template(f.templateId);
-    const Real spacing = 2.0 * t.BoundingRadius() * f.scale.Largest() * (1.0 + 2.0 * f.jitter);
+    Require(f.jitter >= 0 && f.jitter < 0.5, "lattice fill: jitter must be in [0, 0.5)");
+    // Two neighbours jittered towards each other by `jitter` spacings each stay a bounding diameter
+    // apart at this spacing, and a site half a spacing from a face keeps its clump inside the box.
+    const Real minSpacing = 2.0 * t.BoundingRadius() * f.scale.Largest() / (1.0 - 2.0 * f.jitter);
     const Vec3 ext = f.hi - f.lo;
-    const int nx = int(std::floor(ext.x() / spacing)), ny = int(std::floor(ext.y() / spacing)),
-              nz = int(std::floor(ext.z() / spacing));
+    const int nx = int(std::floor(ext.x() / minSpacing)), ny = int(std::floor(ext.y() / minSpacing)),
+              nz = int(std::floor(ext.z() / minSpacing));
     Require(nx > 0 && ny > 0 && nz > 0, "lattice fill: box is smaller than one particle");
+    // The sites span the whole box, each axis with its own spacing (at least minSpacing). A lattice
+    // of one spacing starting at lo left the remainder, up to a spacing, empty at the hi faces: the
+    // reduced rig's beds had one row in eleven missing at the +y wall, and settled tilted by about
+    // 6 cm across their 48 cm (docs/notes.md, ninth session).
+    const Vec3 spacing(ext.x() / nx, ext.y() / ny, ext.z() / nz);
     Random rng(f.seed);
+    const std::size_t perLayer = std::size_t(nx) * ny;
+    std::vector<std::size_t> sites(perLayer);
     std::size_t placed = 0;
     for (int k = 0; k < nz && placed < f.count; ++k)
-        for (int j = 0; j < ny && placed < f.count; ++j)
-            for (int i = 0; i < nx && placed < f.count; ++i)
-            {
-                Vec3 x = f.lo + spacing * Vec3(i + 0.5, j + 0.5, k + 0.5);
-                x += spacing * f.jitter * Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
-                Quat q(rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal());
-                q.normalize();
-                const Vec3 v = f.velocity * Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
-                world.AddClump(f.templateId, x, q, f.scale.Sample(rng), f.material, v);
-                ++placed;
-            }
+    {
+        for (std::size_t s = 0; s < perLayer; ++s)
+            sites[s] = s;
+        // A layer that is only partly filled takes its sites at random (a partial Fisher-Yates
+        // shuffle), not row by row from the -y wall, which would leave the bed higher on that side.
+        const std::size_t take = std::min(perLayer, f.count - placed);
+        if (take < perLayer)
+            for (std::size_t s = 0; s < take; ++s)
+                std::swap(sites[s], sites[s + std::size_t(rng.Uniform() * Real(perLayer - s))]);
+        if (take < perLayer) std::sort(sites.begin(), sites.begin() + take);
+        for (std::size_t n = 0; n < take; ++n)
+        {
+            const int i = int(sites[n] % nx), j = int(sites[n] / nx);
+            // One draw per statement: the order of a call's arguments is unspecified in C++.
+            Vec3 u;
+            for (int a = 0; a < 3; ++a)
+                u[a] = rng.Uniform(-1, 1);
+            const Vec3 x = f.lo + spacing.cwiseProduct(Vec3(i + 0.5, j + 0.5, k + 0.5) + f.jitter * u);
+            Real qc[4];
+            for (Real& c : qc)
+                c = rng.Normal();
+            const Quat q = Quat(qc[0], qc[1], qc[2], qc[3]).normalized();
+            Vec3 v;
+            for (int a = 0; a < 3; ++a)
+                v[a] = f.velocity * rng.Uniform(-1, 1);
+            world.AddClump(f.templateId, x, q, f.scale.Sample(rng), f.material, v);
+            ++placed;
+        }
+    }
     return placed;
 }
 
-Real SurfaceHeight(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny, Real* rms)
+SurfaceStats MeasureSurface(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny)
 {
     Require(nx > 0 && ny > 0 && hi.x() > lo.x() && hi.y() > lo.y(), "surface height: empty window");
     std::vector<Real> top(std::size_t(nx) * ny, lo.z());
@@ -80,13 +108,38 @@ Real SurfaceHeight(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int n
         Real& t = top[std::size_t(j) * nx + i];
         t = std::max(t, x.z() + p.sphereRadius[s]);
     }
-    Real mean = 0, var = 0;
+    SurfaceStats out;
+    const Real n = Real(top.size());
     for (Real t : top)
-        mean += t / Real(top.size());
+        out.mean += t / n;
+    Real var = 0;
     for (Real t : top)
-        var += (t - mean) * (t - mean) / Real(top.size());
-    if (rms) *rms = std::sqrt(var);
-    return mean;
+        var += (t - out.mean) * (t - out.mean) / n;
+    out.rms = std::sqrt(var);
+    // Least-squares plane z = mean + a (x - xc) + b (y - yc) through the column tops. On a full grid
+    // the column centres' x and y offsets are uncorrelated, so a and b are two separate 1-D fits.
+    const Real dx = (hi.x() - lo.x()) / nx, dy = (hi.y() - lo.y()) / ny;
+    Real sxz = 0, sxx = 0, syz = 0, syy = 0;
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+        {
+            const Real u = (i + 0.5 - 0.5 * nx) * dx, w = (j + 0.5 - 0.5 * ny) * dy;
+            const Real z = top[std::size_t(j) * nx + i] - out.mean;
+            sxz += u * z;
+            sxx += u * u;
+            syz += w * z;
+            syy += w * w;
+        }
+    out.slopeX = sxx > 0 ? sxz / sxx : 0.0;
+    out.slopeY = syy > 0 ? syz / syy : 0.0;
+    return out;
+}
+
+Real SurfaceHeight(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny, Real* rms)
+{
+    const SurfaceStats s = MeasureSurface(p, lo, hi, nx, ny);
+    if (rms) *rms = s.rms;
+    return s.mean;
 }
 
 } // namespace grit

@@ -41,9 +41,21 @@ struct LatticeFill
     std::uint64_t seed = 1; ///< random seed
 };
 
-/// Places up to `fill.count` clumps with random orientations and scales on a cubic lattice of
-/// spacing 2 x bounding radius x maxScale inside [lo, hi]. Returns the number placed.
+/// Places up to `fill.count` clumps with random orientations and scales on a lattice spanning
+/// [lo, hi] evenly, each axis spaced by at least 2 x bounding radius x maxScale / (1 - 2 jitter) (m),
+/// filled layer by layer from lo.z (a partial top layer at random sites). Returns the number placed.
 std::size_t FillLattice(GranularWorld& world, const LatticeFill& fill);
+
+/// A bed's surface from the highest sphere top in each column of an nx x ny grid over [lo, hi] in x
+/// and y (columns with no sphere count as height lo.z()).
+struct SurfaceStats
+{
+    Real mean = 0;   ///< mean column top, m
+    Real rms = 0;    ///< rms of the column tops about the mean (flatness), m
+    Real slopeX = 0; ///< slope of the least-squares plane through the tops along x, m/m
+    Real slopeY = 0; ///< the same along y, m/m (a level bed has both near 0)
+};
+SurfaceStats MeasureSurface(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny);
 
 /// Surface height of a bed (m): the mean over an nx x ny grid of columns covering [lo, hi] in x
 /// and y of the highest sphere top in each column; `rms` (m) receives how much the column tops

@@ -1,8 +1,10 @@
 #include "io/BedFile.h"
 
 #include "core/Error.h"
+#include "core/Hash.h"
 #include "io/H5.h"
 
+#include <cstdio>
 #include <filesystem>
 
 namespace grit
@@ -27,12 +29,29 @@ void SaveBed(const std::string& path, const SavedBed& b)
         h5::SetAttr(g.Id(), "material", b.material);
         h5::SetAttr(g.Id(), "surface_height_m", b.surface);
         h5::SetAttr(g.Id(), "flatness_rms_m", b.flatness);
+        h5::SetAttr(g.Id(), "slope_x", b.slopeX);
+        h5::SetAttr(g.Id(), "slope_y", b.slopeY);
+        h5::SetAttr(g.Id(), "builder", (long long)b.builder);
         h5::SetAttr(g.Id(), "bulk_density_kg_m3", b.bulkDensity);
         h5::SetAttr(g.Id(), "kinetic_energy_J", b.kineticEnergy);
         h5::SetAttr(g.Id(), "settled", (long long)(b.settled ? 1 : 0));
         h5::SetAttr(g.Id(), "count", (long long)n);
     }
     std::filesystem::rename(tmp, path);
+}
+
+std::string BedFingerprint(const SavedBed& b)
+{
+    Hasher h;
+    h.Add(&b.builder, sizeof b.builder);
+    h.AddVector(b.position);
+    h.AddVector(b.orientation);
+    h.AddVector(b.templateId);
+    h.AddVector(b.scale);
+    h.Add(&b.surface, sizeof b.surface);
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)h.Value());
+    return hex;
 }
 
 SavedBed LoadBed(const std::string& path)
@@ -56,6 +75,13 @@ SavedBed LoadBed(const std::string& path)
     b.material = h5::GetAttrString(g.Id(), "material");
     b.surface = h5::GetAttrReal(g.Id(), "surface_height_m");
     b.flatness = h5::GetAttrReal(g.Id(), "flatness_rms_m");
+    // Beds saved before the builder was recorded have none of these three: builder 0.
+    b.builder = h5::HasAttr(g.Id(), "builder") ? int(h5::GetAttrInt(g.Id(), "builder")) : 0;
+    if (b.builder > 0)
+    {
+        b.slopeX = h5::GetAttrReal(g.Id(), "slope_x");
+        b.slopeY = h5::GetAttrReal(g.Id(), "slope_y");
+    }
     b.bulkDensity = h5::GetAttrReal(g.Id(), "bulk_density_kg_m3");
     b.kineticEnergy = h5::GetAttrReal(g.Id(), "kinetic_energy_J");
     b.settled = h5::GetAttrInt(g.Id(), "settled") != 0;

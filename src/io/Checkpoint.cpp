@@ -105,6 +105,7 @@ void WriteCheckpoint(const std::string& path, const CheckpointData& d)
         h5::SetAttr(root, "records", (long long)d.records);
         h5::SetAttr(root, "wall_time_s", Real(d.wallSeconds));
         h5::SetAttr(root, "format", kCheckpointFormat);
+        if (!d.bed.empty()) h5::SetAttr(root, "bed", d.bed);
         const GranularWorld::Checkpoint& w = d.world;
         h5::Handle g = h5::Group(root, "granular");
         h5::SetAttr(g.Id(), "time", w.time);
@@ -152,6 +153,7 @@ CheckpointData ReadCheckpoint(const std::string& path)
     d.records = std::size_t(h5::GetAttrInt(root, "records"));
     // Optional within format 2: checkpoints of running cases written before it was added still resume.
     d.wallSeconds = h5::HasAttr(root, "wall_time_s") ? h5::GetAttrReal(root, "wall_time_s") : -1.0;
+    d.bed = h5::HasAttr(root, "bed") ? h5::GetAttrString(root, "bed") : std::string();
     h5::Handle g = h5::OpenGroup(root, "granular");
     GranularWorld::Checkpoint& w = d.world;
     w.time = h5::GetAttrReal(g.Id(), "time");

@@ -17,6 +17,9 @@ struct CheckpointData
     /// Wall time (s) the run had taken up to this checkpoint, over all its processes; negative in
     /// a checkpoint written before grit carried it.
     double wallSeconds = -1;
+    /// BedFingerprint of the bed the run started from; empty without a bed, or in a checkpoint
+    /// written before grit carried it.
+    std::string bed;
     GranularWorld::Checkpoint world;
     std::vector<Real> rigid; ///< RigidWorld::SaveState (empty without rigid bodies)
     std::vector<Real> rig;   ///< WheelRig::SaveState (empty without a wheel)

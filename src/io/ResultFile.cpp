@@ -57,6 +57,13 @@ ResultFile::ResultFile(const std::string& path, const std::vector<std::string>& 
     h5::SetAttr(root, "threads", (long long)info.threads);
     h5::SetAttr(root, "time_step_s", info.timeStep);
     h5::SetAttr(root, "rayleigh_fraction", info.rayleighFraction);
+    if (!info.bed.empty())
+    {
+        h5::SetAttr(root, "bed", info.bed);
+        h5::SetAttr(root, "bed_builder", (long long)info.bedBuilder);
+        h5::SetAttr(root, "bed_slope_x", info.bedSlopeX);
+        h5::SetAttr(root, "bed_slope_y", info.bedSlopeY);
+    }
     h5::SetAttr(root, "status", std::string("running"));
     h5::Handle ts = h5::Group(root, "timeseries");
     std::string names;

@@ -20,6 +20,9 @@ struct RunInfo
     std::string sceneFile, sceneText; ///< the scene as given, and its resolved YAML
     int threads = 1;
     Real timeStep = 0, rayleighFraction = 0; ///< s, and as a fraction of the Rayleigh step
+    std::string bed;                         ///< BedFingerprint of the run's bed (empty: none)
+    int bedBuilder = 0;                      ///< kBedBuilder of that bed (0: none)
+    Real bedSlopeX = 0, bedSlopeY = 0;       ///< its surface slopes, m/m
 };
 
 /// A rigid mesh drawn in a snapshot: body-frame mesh placed at a pose.

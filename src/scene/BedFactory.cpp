@@ -86,13 +86,13 @@ std::vector<std::unique_ptr<Wall>> BinWalls(const BedSpec& b, MaterialId mat)
 SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled);
 } // namespace
 
-Real BedSurface(const BedSpec& b, const ParticleStore& p, Real* rms)
+SurfaceStats BedSurface(const BedSpec& b, const ParticleStore& p)
 {
     // Columns about 2 cm wide, keeping clear of the side walls by one column.
     const Vec3 ext = b.hi - b.lo;
     const int nx = std::max(1, int(ext.x() / 0.02)), ny = std::max(1, int(ext.y() / 0.02));
     const Vec3 margin(ext.x() / nx, ext.y() / ny, 0);
-    return SurfaceHeight(p, b.lo + margin, b.hi - margin, std::max(1, nx - 2), std::max(1, ny - 2), rms);
+    return MeasureSurface(p, b.lo + margin, b.hi - margin, std::max(1, nx - 2), std::max(1, ny - 2));
 }
 
 namespace
@@ -111,7 +111,12 @@ SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled)
     out.material = b.material;
     out.section = b.sectionText;
     out.kineticEnergy = w.KineticEnergy();
-    out.surface = BedSurface(b, p, &out.flatness);
+    const SurfaceStats surface = BedSurface(b, p);
+    out.surface = surface.mean;
+    out.flatness = surface.rms;
+    out.slopeX = surface.slopeX;
+    out.slopeY = surface.slopeY;
+    out.builder = kBedBuilder;
     Real mass = 0;
     for (Real m : p.mass)
         mass += m;
@@ -197,6 +202,16 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
     return Collect(bed, b, settled);
 }
 
+void RequireSameBed(const Scene& s, const SavedBed& bed, const std::string& remedy)
+{
+    const BedSpec& b = *s.bed;
+    Require(bed.builder == kBedBuilder, s.file, ": bed.file: '", b.file, "' was built by bed builder ",
+            bed.builder, " (0: from before versions were recorded); this grit's builder is ", kBedBuilder,
+            " and builds another bed from the same section (docs/scenes.md, \"The bed factory\"); ", remedy);
+    Require(bed.section == b.sectionText, s.file, ": bed.file: '", b.file,
+            "' was built from a different 'bed' section; ", remedy);
+}
+
 SavedBed ObtainBed(const Scene& s, const std::function<void(const std::string&)>& progress)
 {
     Require(s.bed.has_value(), s.file, ": bed: the scene has no 'bed' section");
@@ -204,10 +219,7 @@ SavedBed ObtainBed(const Scene& s, const std::function<void(const std::string&)>
     if (std::filesystem::exists(b.file))
     {
         SavedBed bed = LoadBed(b.file);
-        Require(
-            bed.section == b.sectionText, s.file, ": bed.file: '", b.file,
-            "' was built from a different 'bed' section; delete it (or point bed.file elsewhere) to build "
-            "this one");
+        RequireSameBed(s, bed, "delete it (or point bed.file elsewhere) to build this one");
         return bed;
     }
     SavedBed bed = BuildBed(s, progress);
@@ -232,9 +244,9 @@ std::string DescribeBed(const SavedBed& b)
     char line[256];
     std::snprintf(line, sizeof line,
                   "%zu clumps, bulk density %.1f kg/m^3, surface height %.4f m, flatness %.4f m rms, kinetic "
-                  "energy %.3e J%s",
-                  b.position.size(), b.bulkDensity, b.surface, b.flatness, b.kineticEnergy,
-                  b.settled ? "" : " (NOT settled)");
+                  "energy %.3e J, surface slope %+.4f along x, %+.4f across y%s",
+                  b.position.size(), b.bulkDensity, b.surface, b.flatness, b.kineticEnergy, b.slopeX,
+                  b.slopeY, b.settled ? "" : " (NOT settled)");
     return line;
 }
 

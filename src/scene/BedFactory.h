@@ -2,6 +2,7 @@
 // x inside the bin, and settle the whole bed until its kinetic energy is below the set threshold.
 #pragma once
 
+#include "granular/BedFill.h"
 #include "granular/World.h"
 #include "io/BedFile.h"
 #include "scene/Scene.h"
@@ -16,16 +17,22 @@ namespace grit
 SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>& progress = {});
 
 /// The scene's bed: loaded from its file when that exists and was built from the same bed
-/// section, built and saved otherwise. A file built from another section is an error.
+/// section, built and saved otherwise. A file built from another section, or by another version of
+/// the builder (kBedBuilder), is an error.
 SavedBed ObtainBed(const Scene& s, const std::function<void(const std::string&)>& progress = {});
+
+/// Refuses (InputError naming the scene file, bed.file and `remedy`) a saved bed that another bed
+/// section or another version of the builder made.
+void RequireSameBed(const Scene& s, const SavedBed& bed, const std::string& remedy);
 
 /// Adds the bed's clumps to `w` (materials and templates configured from the same scene).
 void PlaceBed(const Scene& s, const SavedBed& bed, GranularWorld& w);
 
-/// Surface height and flatness of the particles of `w` over the bin of `bed`, m.
-Real BedSurface(const BedSpec& bed, const ParticleStore& p, Real* rms);
+/// Surface of the particles over the bin of `bed` on columns about 2 cm wide, clear of the walls by
+/// one column: mean height (m), flatness (m rms) and slopes (m/m).
+SurfaceStats BedSurface(const BedSpec& bed, const ParticleStore& p);
 
-/// One line: particle count, bulk density, surface height and flatness.
+/// One line: particle count, bulk density, surface height, flatness, kinetic energy and slopes.
 std::string DescribeBed(const SavedBed& b);
 
 } // namespace grit

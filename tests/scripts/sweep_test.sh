@@ -25,6 +25,8 @@ PY
 # Each material's bed as `grit bed` reported it.
 [ "$(tail -n +2 "$work/out/beds.csv" | wc -l)" -eq 2 ]
 grep -q '^1311,,tiny_gemm1311_s1.h5,' "$work/out/beds.csv"
+# ... with the surface's slopes along x and across y (the last two columns).
+tr -d '\r' < "$work/out/beds.csv" | grep -qE '^1311,,tiny_gemm1311_s1.h5,([^,]*,){5}[-+0-9.]+,[-+0-9.]+$'
 again=$("${sweep[@]}")
 echo "$again"
 [ "$(echo "$again" | grep -c 'done before')" -eq 4 ]

@@ -61,10 +61,14 @@ check("1706: bulk density +142 kg/m^3, angle +4.8 deg" in text, "size change of 
 with open(os.path.join(d, "beds_reduced.csv"), "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(["material", "bed_seed", "file", "clumps", "bulk_density_kg_m3", "surface_height_m", "flatness_rms_m",
-                "kinetic_energy_J"])
-    w.writerow(["1301", "", "reduced_gemm1301_x0.6_l5_s1.h5", 12601, 1875.7, 0.2763, 0.023, 0.07967])
+                "kinetic_energy_J", "slope_x", "slope_y"])
+    w.writerow(["1301", "", "reduced_gemm1301_x0.6_l5_s1.h5", 12601, 1875.7, 0.2763, 0.023, 0.07967, 0.0006, -0.1312])
+    w.writerow(["1311", "", "reduced_gemm1311_x0.6_l5_s1.h5", 12600, 1905, 0.2721, 0.0218, 0.082, "", ""])
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
-check("| 1301 | 1 | 12601 | 1876 | 0.2763 | 0.0230 | 0.0797 |" in open(out).read(), "beds table")
+text = open(out).read()
+check("| 1301 | 1 | 12601 | 1876 | 0.2763 | 0.0230 | 0.0797 | +0.0006 | -0.1312 |" in text, "beds table")
+check("| 1311 | 1 | 12600 | 1905 | 0.2721 | 0.0218 | 0.082 | not recorded | not recorded |" in text,
+      "beds table: a bed reported before slopes were")
 with open(os.path.join(d, "rig_cost.csv"), "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(["rig", "scene", "material", "slip", "threads", "clumps", "first_steps_s_per_step", "case_steps",

@@ -3,6 +3,7 @@
 #include "../scene/SceneFiles.h"
 #include "app/Runner.h"
 #include "core/Parallel.h"
+#include "io/BedFile.h"
 #include "io/Checkpoint.h"
 #include "io/H5.h"
 
@@ -164,6 +165,33 @@ TEST_CASE("A resume with a different scene is refused", "[app][checkpoint]")
     again.overrides = {"solver.end_time=0.03"};
     CHECK_THROWS_WITH(RunScene(again), Catch::Contains("different scene"));
     again.overrides.clear();
+    CHECK(RunScene(again).exitCode == 0);
+}
+
+TEST_CASE("A resume on a bed file rebuilt since the checkpoint is refused", "[app][checkpoint]")
+{
+    // The checkpoint holds the particles, but the run's surface height (its sinkage datum) comes from
+    // the bed file: a bed rebuilt in between would give the resumed run another one.
+    const auto dir = ScratchDir("resume-bed");
+    RunOptions o;
+    o.scene = WheelScene(dir);
+    o.overrides = {"bed.block_settle_time=0.02", "bed.max_settle_time=0.02"};
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    o.interruptAfter = 20;
+    const RunOutcome r = RunScene(o);
+    REQUIRE(r.interrupted);
+    RunOptions again = o;
+    again.interruptAfter = 0;
+    again.resume = r.checkpointPath;
+    const std::string bedFile = (dir / "bed.h5").string();
+    SavedBed bed = LoadBed(bedFile);
+    const SavedBed original = bed;
+    bed.position[0].z() += 1e-9;
+    SaveBed(bedFile, bed);
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("was made on bed " + BedFingerprint(original)) &&
+                                           Catch::Contains("holds bed " + BedFingerprint(bed)));
+    SaveBed(bedFile, original);
     CHECK(RunScene(again).exitCode == 0);
 }
 

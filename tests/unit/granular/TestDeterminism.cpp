@@ -48,7 +48,8 @@ std::uint64_t SettleHash(int threads, bool periodic, const std::string& material
     FillAndPrepare(w, t, ids.particle, Vec3(0.4, 0.25, 0.6), 2500,
                    FindGemm(material).jkr ? "hertz_mindlin_jkr" : "hertz_mindlin");
     REQUIRE(w.Particles().ClumpCount() >= 2000);
-    w.Step(1500);
+    // Long enough for the lowest lattice rows to land and pile up: the hash covers hundreds of contacts.
+    w.Step(2000);
     REQUIRE(w.TouchingPairCount() + w.TouchingWallCount() > 300);
     return w.StateHash();
 }

@@ -94,6 +94,19 @@ TEST_CASE("A saved bed is reused, and one built from another bed section is refu
     CHECK(loaded.surface == built.surface);
     const Scene other = LoadScene(BedScene(dir, 1, 1), {"bed.seed=5"});
     CHECK_THROWS_WITH(ObtainBed(other), Catch::Contains("different 'bed' section"));
+    // A bed from another version of the builder is refused, by name, even from the same section.
+    SavedBed old = built;
+    old.builder = kBedBuilder - 1;
+    SaveBed((dir / "old.h5").string(), old);
+    const Scene fromOld = LoadScene(BedScene(dir, 1, 1), {"bed.file=" + (dir / "old.h5").string()});
+    CHECK_THROWS_WITH(ObtainBed(fromOld),
+                      Catch::Contains("old.h5") &&
+                          Catch::Contains("bed builder " + std::to_string(kBedBuilder - 1)));
+    CHECK(loaded.builder == kBedBuilder);
+    CHECK(loaded.slopeX == built.slopeX);
+    CHECK(loaded.slopeY == built.slopeY);
+    CHECK(BedFingerprint(loaded) == BedFingerprint(built));
+    CHECK(BedFingerprint(old) != BedFingerprint(built));
     // Where the bed file lives is not part of what the bed is.
     std::filesystem::copy_file(dir / "bed.h5", dir / "moved.h5");
     const Scene moved = LoadScene(BedScene(dir, 1, 1), {"bed.file=" + (dir / "moved.h5").string()});

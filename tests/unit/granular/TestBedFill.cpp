@@ -1,0 +1,130 @@
+// The lattice fill that starts every bed, and the surface measure that reports a bed's level.
+#include "Helpers.h"
+#include "granular/BedFill.h"
+
+#include <catch2/catch.hpp>
+
+using namespace grit;
+using namespace grit::test;
+
+namespace
+{
+struct Centroid
+{
+    Vec3 mean = Vec3::Zero(), lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    std::size_t n = 0;
+};
+
+Centroid Measure(const ParticleStore& p, std::size_t first, std::size_t last)
+{
+    Centroid c;
+    for (std::size_t k = first; k < last; ++k)
+    {
+        c.mean += p.position[k];
+        c.lo = c.lo.cwiseMin(p.position[k]);
+        c.hi = c.hi.cwiseMax(p.position[k]);
+    }
+    c.n = last - first;
+    c.mean /= Real(c.n);
+    return c;
+}
+
+grit::test::Scene SandScene(Real r)
+{
+    auto s = MakeScene(r);
+    s.world->Materials().Add(Elastic("sand", 2.5e7, 0.25, 2600));
+    return s;
+}
+} // namespace
+
+TEST_CASE("A lattice fill spans its box evenly, with no empty band at the far walls", "[granular][bed]")
+{
+    // 1 cm spheres up to 1.2x with 5 % jitter: sites at least 2.67 cm apart. 0.5 m holds 18 of them
+    // with 1.7 cm to spare, which a lattice spaced from lo alone (2.64 cm) left as a 2.5 cm empty band
+    // at the +x and +y walls (the reduced rig's beds lost a row in eleven at +y that way and settled
+    // tilted).
+    auto s = SandScene(0.01);
+    LatticeFill f;
+    f.lo = Vec3(-0.25, -0.25, 0.0);
+    f.hi = Vec3(0.25, 0.25, 0.1);
+    f.count = std::size_t(1) << 30;
+    f.templateId = s.sphere;
+    f.scale = ScaleDistribution::Normal(0.1, 0.8, 1.2);
+    const std::size_t n = FillLattice(*s.world, f);
+    const ParticleStore& p = s.world->Particles();
+    const Real reach = 0.012; // the largest sphere
+    const Real spacing = 0.5 / 18;
+    CHECK(n == 18u * 18u * 3u);
+    const Centroid c = Measure(p, 0, n);
+    // Centred to within the jitter's average (5 % of a spacing over 972 sites, well under 1 mm).
+    CHECK(std::abs(c.mean.x()) < 5e-4);
+    CHECK(std::abs(c.mean.y()) < 5e-4);
+    // The outermost sites lie half a spacing (give or take the jitter) from either wall, and every
+    // particle is inside the box.
+    for (int a = 0; a < 2; ++a)
+    {
+        CHECK(c.lo[a] - f.lo[a] == Approx(0.5 * spacing).margin(0.05 * spacing));
+        CHECK(f.hi[a] - c.hi[a] == Approx(0.5 * spacing).margin(0.05 * spacing));
+        CHECK(c.lo[a] - f.lo[a] >= reach);
+        CHECK(f.hi[a] - c.hi[a] >= reach);
+    }
+    // No two particles overlap, jittered towards each other or not.
+    Real closest = 1e300;
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j)
+        {
+            const Real d = (p.position[i] - p.position[j]).norm() - 0.01 * (p.scale[i] + p.scale[j]);
+            closest = std::min(closest, d);
+        }
+    CHECK(closest > 0);
+}
+
+TEST_CASE("A partly filled layer takes sites at random, not row by row from one wall", "[granular][bed]")
+{
+    auto s = SandScene(0.01);
+    LatticeFill f;
+    f.lo = Vec3(-0.24, -0.24, 0.0);
+    f.hi = Vec3(0.24, 0.24, 0.05);
+    f.templateId = s.sphere;
+    f.count = 21 * 21 + 150; // one full layer and a third of the next
+    REQUIRE(FillLattice(*s.world, f) == f.count);
+    const ParticleStore& p = s.world->Particles();
+    const Centroid top = Measure(p, 21 * 21, f.count);
+    // Row by row, 150 sites fill the first seven rows and a bit from -y: mean y -0.20 m. At random
+    // the mean's spread is about 0.14 m / sqrt(150) = 1.1 cm.
+    CHECK(std::abs(top.mean.y()) < 0.035);
+    CHECK(std::abs(top.mean.x()) < 0.035);
+    CHECK(top.lo.z() > 0.03); // all in the second layer (sites at z = 0.0375 m)
+    CHECK(top.hi.y() > 0.15);
+    CHECK(top.lo.y() < -0.15);
+}
+
+TEST_CASE("The surface measure recovers a plane's height and slopes", "[granular][bed]")
+{
+    // One sphere per 2 cm column, its top on z = 0.1 + 0.05 x - 0.02 y: the fit gives the slopes
+    // exactly, and the rms is the plane's own spread about its mean.
+    auto s = SandScene(0.005);
+    const int nx = 20, ny = 10;
+    const Vec3 lo(-0.2, -0.1, 0.0), hi(0.2, 0.1, 1.0);
+    std::vector<Real> tops;
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+        {
+            const Real x = lo.x() + 0.02 * (i + 0.5), y = lo.y() + 0.02 * (j + 0.5);
+            const Real top = 0.1 + 0.05 * x - 0.02 * y;
+            tops.push_back(top);
+            s.world->AddClump(s.sphere, Vec3(x, y, top - 0.005));
+            s.world->AddClump(s.sphere, Vec3(x, y, top - 0.03)); // a lower one in the same column
+        }
+    const SurfaceStats m = MeasureSurface(s.world->Particles(), lo, hi, nx, ny);
+    Real var = 0;
+    for (Real t : tops)
+        var += (t - 0.1) * (t - 0.1) / Real(tops.size());
+    CHECK(m.mean == Approx(0.1).epsilon(1e-12));
+    CHECK(m.slopeX == Approx(0.05).epsilon(1e-9));
+    CHECK(m.slopeY == Approx(-0.02).epsilon(1e-9));
+    CHECK(m.rms == Approx(std::sqrt(var)).epsilon(1e-9));
+    Real rms = 0;
+    CHECK(SurfaceHeight(s.world->Particles(), lo, hi, nx, ny, &rms) == m.mean);
+    CHECK(rms == m.rms);
+}
