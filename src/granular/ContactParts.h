@@ -93,9 +93,13 @@ struct Jkr
     Real aCrit = 0;     ///< contact radius where d(delta)/da = 0 (end of the branch), m
     Real deltaCrit = 0; ///< separation where the contact breaks (<= 0), m
 
+    /// sqrt(pi gamma / E*) (m^(1/2)) for surface energy gamma (J/m^2) and E* (Pa): Eq. 13's constant,
+    /// also kept per material pair (PairCoeffs::jkrC).
+    static Real CohesionConstant(Real gamma, Real Estar) { return std::sqrt(kPi * gamma / Estar); }
+
     Jkr(Real gamma, Real Estar, Real Rstar)
     {
-        c = std::sqrt(kPi * gamma / Estar);
+        c = CohesionConstant(gamma, Estar);
         // d(delta)/da = 2a/R* - c a^(-1/2) = 0  =>  a^(3/2) = c R* / 2.
         aCrit = std::pow(0.5 * c * Rstar, 2.0 / 3.0);
         deltaCrit = aCrit * aCrit / Rstar - 2.0 * c * std::sqrt(aCrit);

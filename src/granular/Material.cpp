@@ -1,6 +1,7 @@
 #include "granular/Material.h"
 
 #include "core/Error.h"
+#include "granular/ContactParts.h"
 
 #include <cmath>
 
@@ -80,7 +81,7 @@ void MaterialTable::SetPair(MaterialId a, MaterialId b, const PairProps& p)
     c.mur = p.rollingFriction;
     c.gamma = p.surfaceEnergy;
     // JKR constants of the pair (Eqs. 12-13), so a contact needs no square root for them.
-    c.jkrC = std::sqrt(kPi * c.gamma / c.Estar);
+    c.jkrC = parts::Jkr::CohesionConstant(c.gamma, c.Estar);
     c.jkrPull = 4.0 * std::sqrt(kPi * c.gamma * c.Estar);
     c.props = p;
     const std::size_t n = Count();

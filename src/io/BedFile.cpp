@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <unistd.h>
 
 namespace grit
 {
@@ -14,7 +16,9 @@ void SaveBed(const std::string& path, const SavedBed& b)
 {
     const std::filesystem::path target(path);
     if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-    const std::string tmp = path + ".tmp";
+    // The temporary's name is the process's own: two runs that find the bed missing at once (a
+    // study's parallel steps) both build it, identically, and each renames its own complete file.
+    const std::string tmp = path + ".tmp" + std::to_string(::getpid());
     {
         h5::File f(tmp, h5::Mode::Create);
         h5::Handle g = h5::Group(f.Id(), "bed");

@@ -37,7 +37,8 @@ constexpr int kBedBuilder = 2;
 /// checkpoints and results carry it, so that a run is not resumed on a bed rebuilt since.
 std::string BedFingerprint(const SavedBed& bed);
 
-/// Writes atomically (a temporary file renamed into place), so a crash leaves no half bed.
+/// Writes atomically (a temporary file of this process renamed into place), so a crash leaves no
+/// half bed, and two processes saving the same bed at once do not write into one file.
 void SaveBed(const std::string& path, const SavedBed& bed);
 SavedBed LoadBed(const std::string& path);
 
