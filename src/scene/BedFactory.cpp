@@ -124,6 +124,21 @@ SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled)
     out.bulkDensity = mass / ((b.hi.x() - b.lo.x()) * (b.hi.y() - b.lo.y()) * (out.surface - b.lo.z()));
     return out;
 }
+
+// A bed filled level and settled under gravity along -z comes out level to about 0.01 (the column
+// tops' grain-scale roughness); the builder-1 beds' lattice gap tilted them by 0.13 to 0.22 across.
+// A slope well above the roughness means the filling or settling went wrong, or the scene tilts
+// gravity across the bin on purpose: either way the user should know before running on it.
+SavedBed WarnIfTilted(const Scene& s, SavedBed bed)
+{
+    constexpr Real kLevel = 0.05;
+    if (std::abs(bed.slopeX) > kLevel || std::abs(bed.slopeY) > kLevel)
+        Log(LogLevel::Warning, s.file, ": bed: the settled surface slopes by ", bed.slopeX, " along x and ",
+            bed.slopeY,
+            " across y (m/m, least-squares plane of the column tops); a bed filled level settles "
+            "level to about 0.01");
+    return bed;
+}
 } // namespace
 
 SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>& progress)
@@ -174,7 +189,8 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
             floor = std::max(floor, p.spherePosition[k].z() + p.sphereRadius[k]);
     }
     if (b.blocks == 1) // no tiling: the block is the bed, settled in its closed bin
-        return Collect(block, b, Settle(block, b.maxSettleTime, b.kineticEnergy, "bed", s.file, progress));
+        return WarnIfTilted(
+            s, Collect(block, b, Settle(block, b.maxSettleTime, b.kineticEnergy, "bed", s.file, progress)));
 
     // 2. Tile it. Positions are wrapped into the block; clumps that would cut the bin's end walls are
     // left out (a thin layer at the two ends), so the tiled bed starts without wall overlaps.
@@ -199,7 +215,7 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
         Log(LogLevel::Warning, s.file, ": bed: kinetic energy ", bed.KineticEnergy(),
             " J still above bed.kinetic_energy = ", b.kineticEnergy,
             " J after bed.max_settle_time = ", b.maxSettleTime, " s; saved as not settled");
-    return Collect(bed, b, settled);
+    return WarnIfTilted(s, Collect(bed, b, settled));
 }
 
 void RequireSameBed(const Scene& s, const SavedBed& bed, const std::string& remedy)
