@@ -132,6 +132,19 @@ SurfaceStats MeasureSurface(const ParticleStore& p, const Vec3& lo, const Vec3& 
         }
     out.slopeX = sxx > 0 ? sxz / sxx : 0.0;
     out.slopeY = syy > 0 ? syz / syy : 0.0;
+    // Standard errors of the slopes from the scatter of the tops about the plane (N - 3 degrees of
+    // freedom): a few columns of coarse grains give a large slope by chance.
+    Real res = 0;
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+        {
+            const Real u = (i + 0.5 - 0.5 * nx) * dx, w = (j + 0.5 - 0.5 * ny) * dy;
+            const Real e = top[std::size_t(j) * nx + i] - out.mean - out.slopeX * u - out.slopeY * w;
+            res += e * e;
+        }
+    const Real resVar = top.size() > 3 ? res / Real(top.size() - 3) : 0.0;
+    out.slopeXError = sxx > 0 ? std::sqrt(resVar / sxx) : 0.0;
+    out.slopeYError = syy > 0 ? std::sqrt(resVar / syy) : 0.0;
     return out;
 }
 

@@ -50,10 +50,11 @@ std::size_t FillLattice(GranularWorld& world, const LatticeFill& fill);
 /// and y (columns with no sphere count as height lo.z()).
 struct SurfaceStats
 {
-    Real mean = 0;   ///< mean column top, m
-    Real rms = 0;    ///< rms of the column tops about the mean (flatness), m
-    Real slopeX = 0; ///< slope of the least-squares plane through the tops along x, m/m
-    Real slopeY = 0; ///< the same along y, m/m (a level bed has both near 0)
+    Real mean = 0;                         ///< mean column top, m
+    Real rms = 0;                          ///< rms of the column tops about the mean (flatness), m
+    Real slopeX = 0;                       ///< slope of the least-squares plane through the tops along x, m/m
+    Real slopeY = 0;                       ///< the same along y, m/m (a level bed has both near 0)
+    Real slopeXError = 0, slopeYError = 0; ///< their standard errors from the tops' scatter, m/m
 };
 SurfaceStats MeasureSurface(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny);
 

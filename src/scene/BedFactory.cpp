@@ -83,7 +83,7 @@ std::vector<std::unique_ptr<Wall>> BinWalls(const BedSpec& b, MaterialId mat)
     // Open top: the sides reach well above the bed so nothing leaves the bin.
     return MakeBoxWalls(b.lo, Vec3(b.hi.x(), b.hi.y(), b.hi.z() + 10.0), mat, false);
 }
-SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled);
+SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled, const std::string& file);
 } // namespace
 
 SurfaceStats BedSurface(const BedSpec& b, const ParticleStore& p)
@@ -97,7 +97,7 @@ SurfaceStats BedSurface(const BedSpec& b, const ParticleStore& p)
 
 namespace
 {
-SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled)
+SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled, const std::string& file)
 {
     const ParticleStore& p = w.Particles();
     SavedBed out;
@@ -117,6 +117,15 @@ SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled)
     out.slopeX = surface.slopeX;
     out.slopeY = surface.slopeY;
     out.builder = kBedBuilder;
+    // A bed filled level and settled under gravity along -z comes out level within the column tops'
+    // grain-scale scatter (builder-1 beds were tilted by 0.13 to 0.22 across by their lattice's gap).
+    // A slope beyond three standard errors and 0.02 means the filling or settling went wrong, or
+    // the scene tilts gravity on purpose: either way the user should know before running on it.
+    const auto tilted = [](Real slope, Real error) { return std::abs(slope) > std::max(0.02, 3.0 * error); };
+    if (tilted(surface.slopeX, surface.slopeXError) || tilted(surface.slopeY, surface.slopeYError))
+        Log(LogLevel::Warning, file, ": bed: the settled surface slopes by ", surface.slopeX, " +- ",
+            surface.slopeXError, " along x and ", surface.slopeY, " +- ", surface.slopeYError,
+            " across y (m/m, least-squares plane of the column tops); a bed filled level settles level");
     Real mass = 0;
     for (Real m : p.mass)
         mass += m;
@@ -125,20 +134,6 @@ SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled)
     return out;
 }
 
-// A bed filled level and settled under gravity along -z comes out level to about 0.01 (the column
-// tops' grain-scale roughness); the builder-1 beds' lattice gap tilted them by 0.13 to 0.22 across.
-// A slope well above the roughness means the filling or settling went wrong, or the scene tilts
-// gravity across the bin on purpose: either way the user should know before running on it.
-SavedBed WarnIfTilted(const Scene& s, SavedBed bed)
-{
-    constexpr Real kLevel = 0.05;
-    if (std::abs(bed.slopeX) > kLevel || std::abs(bed.slopeY) > kLevel)
-        Log(LogLevel::Warning, s.file, ": bed: the settled surface slopes by ", bed.slopeX, " along x and ",
-            bed.slopeY,
-            " across y (m/m, least-squares plane of the column tops); a bed filled level settles "
-            "level to about 0.01");
-    return bed;
-}
 } // namespace
 
 SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>& progress)
@@ -189,8 +184,8 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
             floor = std::max(floor, p.spherePosition[k].z() + p.sphereRadius[k]);
     }
     if (b.blocks == 1) // no tiling: the block is the bed, settled in its closed bin
-        return WarnIfTilted(
-            s, Collect(block, b, Settle(block, b.maxSettleTime, b.kineticEnergy, "bed", s.file, progress)));
+        return Collect(block, b, Settle(block, b.maxSettleTime, b.kineticEnergy, "bed", s.file, progress),
+                       s.file);
 
     // 2. Tile it. Positions are wrapped into the block; clumps that would cut the bin's end walls are
     // left out (a thin layer at the two ends), so the tiled bed starts without wall overlaps.
@@ -215,7 +210,7 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
         Log(LogLevel::Warning, s.file, ": bed: kinetic energy ", bed.KineticEnergy(),
             " J still above bed.kinetic_energy = ", b.kineticEnergy,
             " J after bed.max_settle_time = ", b.maxSettleTime, " s; saved as not settled");
-    return WarnIfTilted(s, Collect(bed, b, settled));
+    return Collect(bed, b, settled, s.file);
 }
 
 void RequireSameBed(const Scene& s, const SavedBed& bed, const std::string& remedy)

@@ -124,7 +124,39 @@ TEST_CASE("The surface measure recovers a plane's height and slopes", "[granular
     CHECK(m.slopeX == Approx(0.05).epsilon(1e-9));
     CHECK(m.slopeY == Approx(-0.02).epsilon(1e-9));
     CHECK(m.rms == Approx(std::sqrt(var)).epsilon(1e-9));
+    CHECK(m.slopeXError < 1e-12); // the tops lie on the plane
+    CHECK(m.slopeYError < 1e-12);
     Real rms = 0;
     CHECK(SurfaceHeight(s.world->Particles(), lo, hi, nx, ny, &rms) == m.mean);
     CHECK(rms == m.rms);
+}
+
+TEST_CASE("The slopes' standard errors follow from the tops' scatter about the plane", "[granular][bed]")
+{
+    // A level surface roughened by a checkerboard of +-2 mm: on an even grid the checkerboard is
+    // orthogonal to both linear trends, so the slopes come out 0 and the residuals are +-2 mm
+    // exactly, giving se = sqrt(N e^2 / (N - 3) / sum(u^2)).
+    auto s = SandScene(0.005);
+    const int nx = 20, ny = 10;
+    const Real e = 0.002;
+    const Vec3 lo(-0.2, -0.1, 0.0), hi(0.2, 0.1, 1.0);
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+        {
+            const Real top = 0.1 + ((i + j) % 2 ? e : -e);
+            s.world->AddClump(s.sphere,
+                              Vec3(lo.x() + 0.02 * (i + 0.5), lo.y() + 0.02 * (j + 0.5), top - 0.005));
+        }
+    const SurfaceStats m = MeasureSurface(s.world->Particles(), lo, hi, nx, ny);
+    Real suu = 0, sww = 0;
+    for (int i = 0; i < nx; ++i)
+        suu += ny * std::pow((i + 0.5 - 0.5 * nx) * 0.02, 2);
+    for (int j = 0; j < ny; ++j)
+        sww += nx * std::pow((j + 0.5 - 0.5 * ny) * 0.02, 2);
+    const Real n = nx * ny, var = n * e * e / (n - 3);
+    CHECK(std::abs(m.slopeX) < 1e-12);
+    CHECK(std::abs(m.slopeY) < 1e-12);
+    CHECK(m.rms == Approx(e).epsilon(1e-9));
+    CHECK(m.slopeXError == Approx(std::sqrt(var / suu)).epsilon(1e-9));
+    CHECK(m.slopeYError == Approx(std::sqrt(var / sww)).epsilon(1e-9));
 }
