@@ -148,20 +148,32 @@ TEST_CASE("A wheel run stopped at a checkpoint and resumed equals the uninterrup
     SetThreadCount(threads);
 }
 
+namespace
+{
+// Runs `scene` into dir/out, stopped as by a signal after `at` steps; returns the options that
+// resume it from its checkpoint (and `stopped`, the first run's outcome).
+RunOptions StoppedRun(const std::string& scene, const std::filesystem::path& dir, std::uint64_t at,
+                      const std::vector<std::string>& overrides, RunOutcome& stopped)
+{
+    RunOptions o;
+    o.scene = scene;
+    o.overrides = overrides;
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    o.interruptAfter = at;
+    stopped = RunScene(o);
+    REQUIRE(stopped.interrupted);
+    o.interruptAfter = 0;
+    o.resume = stopped.checkpointPath;
+    return o;
+}
+} // namespace
+
 TEST_CASE("A resume with a different scene is refused", "[app][checkpoint]")
 {
     const auto dir = ScratchDir("resume-refused");
-    const std::string scene = WriteText(dir, "s.yaml", kMinimalScene);
-    RunOptions o;
-    o.scene = scene;
-    o.outDir = (dir / "out").string();
-    o.progress = false;
-    o.interruptAfter = 10;
-    const RunOutcome r = RunScene(o);
-    REQUIRE(r.interrupted);
-    RunOptions again = o;
-    again.interruptAfter = 0;
-    again.resume = r.checkpointPath;
+    RunOutcome r;
+    RunOptions again = StoppedRun(WriteText(dir, "s.yaml", kMinimalScene), dir, 10, {}, r);
     again.overrides = {"solver.end_time=0.03"};
     CHECK_THROWS_WITH(RunScene(again), Catch::Contains("different scene"));
     again.overrides.clear();
@@ -173,17 +185,9 @@ TEST_CASE("A resume on a bed file rebuilt since the checkpoint is refused", "[ap
     // The checkpoint holds the particles, but the run's surface height (its sinkage datum) comes from
     // the bed file: a bed rebuilt in between would give the resumed run another one.
     const auto dir = ScratchDir("resume-bed");
-    RunOptions o;
-    o.scene = WheelScene(dir);
-    o.overrides = {"bed.block_settle_time=0.02", "bed.max_settle_time=0.02"};
-    o.outDir = (dir / "out").string();
-    o.progress = false;
-    o.interruptAfter = 20;
-    const RunOutcome r = RunScene(o);
-    REQUIRE(r.interrupted);
-    RunOptions again = o;
-    again.interruptAfter = 0;
-    again.resume = r.checkpointPath;
+    RunOutcome r;
+    RunOptions again =
+        StoppedRun(WheelScene(dir), dir, 20, {"bed.block_settle_time=0.02", "bed.max_settle_time=0.02"}, r);
     const std::string bedFile = (dir / "bed.h5").string();
     SavedBed bed = LoadBed(bedFile);
     const SavedBed original = bed;
@@ -198,22 +202,14 @@ TEST_CASE("A resume on a bed file rebuilt since the checkpoint is refused", "[ap
 TEST_CASE("A checkpoint of another format is refused by name, not by a size", "[app][checkpoint]")
 {
     const auto dir = ScratchDir("resume-format");
-    RunOptions o;
-    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
-    o.outDir = (dir / "out").string();
-    o.progress = false;
-    o.interruptAfter = 10;
-    const RunOutcome r = RunScene(o);
-    REQUIRE(r.interrupted);
+    RunOutcome r;
+    const RunOptions again = StoppedRun(WriteText(dir, "s.yaml", kMinimalScene), dir, 10, {}, r);
     {
         // What a checkpoint of the first format looks like: no format attribute at all.
         h5::File f(r.checkpointPath, h5::Mode::ReadWrite);
         REQUIRE(h5::HasAttr(f.Id(), "format"));
         H5Adelete(f.Id(), "format");
     }
-    RunOptions again = o;
-    again.interruptAfter = 0;
-    again.resume = r.checkpointPath;
     CHECK_THROWS_WITH(RunScene(again), Catch::Contains("has format 1, this grit reads format 2") &&
                                            Catch::Contains("written by an older grit"));
 }
