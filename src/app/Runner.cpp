@@ -53,13 +53,13 @@ private:
     bool mDirty = false;
 };
 
-CheckpointData Capture(Simulation& sim, const std::string& resultPath, std::size_t records,
-                       double wallSeconds)
+CheckpointData Capture(Simulation& sim, const std::string& bed, const std::string& resultPath,
+                       std::size_t records, double wallSeconds)
 {
     CheckpointData d;
     d.wallSeconds = wallSeconds;
     d.sceneText = sim.GetScene().resolvedText;
-    d.bed = sim.Bed() ? BedFingerprint(*sim.Bed()) : std::string();
+    d.bed = bed;
     d.resultPath = resultPath;
     d.records = records;
     d.world = sim.Soil().SaveCheckpoint();
@@ -111,6 +111,8 @@ RunOutcome RunScene(const RunOptions& opt)
     bool priorWallKnown = true;
     const auto runWall = [&]()
     { return priorWall + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    // The bed's fingerprint, for the result, every checkpoint and a resume's check.
+    const std::string bed = sim.Bed() ? BedFingerprint(*sim.Bed()) : std::string();
     if (!opt.resume.empty())
     {
         CheckpointData cp = ReadCheckpoint(opt.resume);
@@ -119,7 +121,6 @@ RunOutcome RunScene(const RunOptions& opt)
                 "(after includes, --set overrides and variables); resume with the same scene and overrides");
         // The scene names its bed by file; the fingerprint says whether that file still holds the bed
         // the run started from (a bed rebuilt since would give the run a new surface height).
-        const std::string bed = sim.Bed() ? BedFingerprint(*sim.Bed()) : std::string();
         Require(cp.bed == bed, opt.resume, ": the checkpoint ",
                 cp.bed.empty() ? std::string("does not record its bed (written before checkpoints did)")
                                : "was made on bed " + cp.bed,
@@ -157,7 +158,7 @@ RunOutcome RunScene(const RunOptions& opt)
         info.rayleighFraction = sim.RayleighFraction();
         if (const SavedBed* b = sim.Bed())
         {
-            info.bed = BedFingerprint(*b);
+            info.bed = bed;
             info.bedBuilder = b->builder;
             info.bedSlopeX = b->slopeX;
             info.bedSlopeY = b->slopeY;
@@ -193,7 +194,8 @@ RunOutcome RunScene(const RunOptions& opt)
         if (stop || (o.checkpointEvery > 0 && step % std::uint64_t(o.checkpointEvery) == 0))
         {
             result->Flush();
-            WriteCheckpoint(out.checkpointPath, Capture(sim, result->Path(), result->Records(), runWall()));
+            WriteCheckpoint(out.checkpointPath,
+                            Capture(sim, bed, result->Path(), result->Records(), runWall()));
         }
         if (stop)
         {

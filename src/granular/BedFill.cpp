@@ -70,9 +70,11 @@ std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
         // shuffle), not row by row from the -y wall, which would leave the bed higher on that side.
         const std::size_t take = std::min(perLayer, f.count - placed);
         if (take < perLayer)
+        {
             for (std::size_t s = 0; s < take; ++s)
                 std::swap(sites[s], sites[s + std::size_t(rng.Uniform() * Real(perLayer - s))]);
-        if (take < perLayer) std::sort(sites.begin(), sites.begin() + take);
+            std::sort(sites.begin(), sites.begin() + take);
+        }
         for (std::size_t n = 0; n < take; ++n)
         {
             const int i = int(sites[n] % nx), j = int(sites[n] / nx);
@@ -112,14 +114,10 @@ SurfaceStats MeasureSurface(const ParticleStore& p, const Vec3& lo, const Vec3& 
     const Real n = Real(top.size());
     for (Real t : top)
         out.mean += t / n;
-    Real var = 0;
-    for (Real t : top)
-        var += (t - out.mean) * (t - out.mean) / n;
-    out.rms = std::sqrt(var);
     // Least-squares plane z = mean + a (x - xc) + b (y - yc) through the column tops. On a full grid
     // the column centres' x and y offsets are uncorrelated, so a and b are two separate 1-D fits.
     const Real dx = (hi.x() - lo.x()) / nx, dy = (hi.y() - lo.y()) / ny;
-    Real sxz = 0, sxx = 0, syz = 0, syy = 0;
+    Real sxz = 0, sxx = 0, syz = 0, syy = 0, szz = 0;
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i)
         {
@@ -129,11 +127,14 @@ SurfaceStats MeasureSurface(const ParticleStore& p, const Vec3& lo, const Vec3& 
             sxx += u * u;
             syz += w * z;
             syy += w * w;
+            szz += z * z;
         }
+    out.rms = std::sqrt(szz / n);
     out.slopeX = sxx > 0 ? sxz / sxx : 0.0;
     out.slopeY = syy > 0 ? syz / syy : 0.0;
     // Standard errors of the slopes from the scatter of the tops about the plane (N - 3 degrees of
-    // freedom): a few columns of coarse grains give a large slope by chance.
+    // freedom): a few columns of coarse grains give a large slope by chance. The residuals are
+    // summed directly: szz - a sxz - b syz would lose them to cancellation on a nearly flat plane.
     Real res = 0;
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i)
