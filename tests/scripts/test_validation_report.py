@@ -155,6 +155,10 @@ lines = {ln.split("*:")[0].strip("- *"): ln for ln in text.splitlines() if ln.st
 mu = lines["larger mu_s^p raises net traction, lowers gross traction and sinkage"]
 check("net traction rises: **undecided**" in mu, "a change within the scatter between beds is undecided")
 check("sinkage falls: **holds**" in mu, "a change beyond the scatter stays judged")
+# 1301 and 1311 1.3 % apart: within 10 % at no scatter (above), undecided once each carries the scatter
+# between beds (u about 10 % of their difference); 1301's net traction twice 1311's fails beyond it.
+check("**undecided** (within 10 % not shown" in lines["1301 and 1311 nearly identical (e^p insensitive)"],
+      "1301/1311 within the scatter")
 # An archive folder (with ABOUT.md) is listed with what it holds; a report made from it says so at the top.
 os.makedirs(os.path.join(d, "old_runs"))
 with open(os.path.join(d, "old_runs", "ABOUT.md"), "w") as f:
@@ -165,4 +169,15 @@ subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"),
                        "-o", os.path.join(d, "validation_old_runs.md")])
 check("**Earlier runs, kept apart.** Runs from before the change." in open(os.path.join(d, "validation_old_runs.md")).read(),
       "archive report says what it is")
+rows = list(csv.DictReader(open(os.path.join(d, "sweep_reduced.csv"))))
+with open(os.path.join(d, "sweep_reduced.csv"), "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=cols)
+    w.writeheader()
+    for r in rows:
+        if r["material"] == "1301":
+            r["net_traction_N"] = 2 * float(r["net_traction_N"])
+        w.writerow(r)
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
+lines = {ln.split("*:")[0].strip("- *"): ln for ln in open(out).read().splitlines() if ln.startswith("- *")}
+check("**does not hold**" in lines["1301 and 1311 nearly identical (e^p insensitive)"], "1301 twice 1311 fails")
 print("validation report and convergence table: OK")
