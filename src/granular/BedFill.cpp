@@ -97,6 +97,16 @@ std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
     return placed;
 }
 
+bool Tilted(const SurfaceStats& s)
+{
+    // A bed filled level and settled under gravity along -z comes out level within the column tops'
+    // grain-scale scatter (builder-1 beds were tilted by 0.13 to 0.22 across by their lattice's gap).
+    // Three standard errors keep a rough small bed from warning; 0.02 keeps a smooth large one from
+    // warning on a tilt that no result would notice.
+    const auto beyond = [](Real slope, Real error) { return std::abs(slope) > std::max(Real(0.02), 3 * error); };
+    return beyond(s.slopeX, s.slopeXError) || beyond(s.slopeY, s.slopeYError);
+}
+
 SurfaceStats MeasureSurface(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny)
 {
     Require(nx > 0 && ny > 0 && hi.x() > lo.x() && hi.y() > lo.y(), "surface height: empty window");

@@ -58,6 +58,10 @@ struct SurfaceStats
 };
 SurfaceStats MeasureSurface(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny);
 
+/// Whether a surface is tilted beyond what a bed filled level can show: either slope exceeds both
+/// 0.02 m/m and three of its standard errors.
+bool Tilted(const SurfaceStats& s);
+
 /// Surface height of a bed (m): the mean over an nx x ny grid of columns covering [lo, hi] in x
 /// and y of the highest sphere top in each column; `rms` (m) receives how much the column tops
 /// vary (the bed's flatness). Columns with no sphere count as height lo.z().

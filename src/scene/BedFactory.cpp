@@ -117,12 +117,9 @@ SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled, const s
     out.slopeX = surface.slopeX;
     out.slopeY = surface.slopeY;
     out.builder = kBedBuilder;
-    // A bed filled level and settled under gravity along -z comes out level within the column tops'
-    // grain-scale scatter (builder-1 beds were tilted by 0.13 to 0.22 across by their lattice's gap).
-    // A slope beyond three standard errors and 0.02 means the filling or settling went wrong, or
-    // the scene tilts gravity on purpose: either way the user should know before running on it.
-    const auto tilted = [](Real slope, Real error) { return std::abs(slope) > std::max(0.02, 3.0 * error); };
-    if (tilted(surface.slopeX, surface.slopeXError) || tilted(surface.slopeY, surface.slopeYError))
+    // A tilt means the filling or settling went wrong, or the scene tilts gravity on purpose: either
+    // way the user should know before running on it.
+    if (Tilted(surface))
         Log(LogLevel::Warning, file, ": bed: the settled surface slopes by ", surface.slopeX, " +- ",
             surface.slopeXError, " along x and ", surface.slopeY, " +- ", surface.slopeYError,
             " across y (m/m, least-squares plane of the column tops); a bed filled level settles level");

@@ -126,6 +126,7 @@ TEST_CASE("The surface measure recovers a plane's height and slopes", "[granular
     CHECK(m.rms == Approx(std::sqrt(var)).epsilon(1e-9));
     CHECK(m.slopeXError < 1e-12); // the tops lie on the plane
     CHECK(m.slopeYError < 1e-12);
+    CHECK(Tilted(m)); // 0.05 along x, beyond 0.02 and the (zero) errors
     Real rms = 0;
     CHECK(SurfaceHeight(s.world->Particles(), lo, hi, nx, ny, &rms) == m.mean);
     CHECK(rms == m.rms);
@@ -159,4 +160,23 @@ TEST_CASE("The slopes' standard errors follow from the tops' scatter about the p
     CHECK(m.rms == Approx(e).epsilon(1e-9));
     CHECK(m.slopeXError == Approx(std::sqrt(var / suu)).epsilon(1e-9));
     CHECK(m.slopeYError == Approx(std::sqrt(var / sww)).epsilon(1e-9));
+    CHECK_FALSE(Tilted(m));
+}
+
+TEST_CASE("A bed is tilted where a slope exceeds both 0.02 and three standard errors", "[granular][bed]")
+{
+    const auto surface = [](Real sx, Real ex, Real sy, Real ey) {
+        SurfaceStats s;
+        s.slopeX = sx;
+        s.slopeXError = ex;
+        s.slopeY = sy;
+        s.slopeYError = ey;
+        return s;
+    };
+    CHECK_FALSE(Tilted(surface(0.0008, 0.002, -0.0010, 0.003))); // a level bed of builder 2
+    CHECK(Tilted(surface(0.002, 0.002, -0.15, 0.004)));          // a builder-1 bed's cross slope
+    CHECK(Tilted(surface(0.021, 0.001, 0, 0.001)));              // just past 0.02 along x
+    CHECK_FALSE(Tilted(surface(0.019, 0.001, 0, 0.001)));        // a precise but small slope
+    CHECK_FALSE(Tilted(surface(0, 0.01, 0.029, 0.01)));          // 0.029 is under three errors of 0.01
+    CHECK(Tilted(surface(0, 0.01, -0.031, 0.01)));               // 0.031 is over them
 }
