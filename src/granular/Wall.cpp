@@ -26,6 +26,7 @@ int PlaneWall::Query(const Vec3& c, Real r, Real margin, WallContactGeometry* ou
         out->normal = mNormal;
         out->point = c - dist * mNormal;
         out->velocity = mVelocity;
+        out->feature = 0; // a face
     }
     return 1;
 }

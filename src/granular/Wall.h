@@ -26,8 +26,8 @@ public:
     virtual ~Wall() = default;
     /// Contacts of a sphere (centre `c`, radius `r`, m) with this wall whose surface is within
     /// r + `margin` (m): one per distinct contact direction (a flat region, or an edge or vertex
-    /// shared by several faces, gives one). Writes at most `capacity` to `out` and returns how many
-    /// there are.
+    /// shared by several faces, gives one). Writes at most `capacity` to `out`, every field of each,
+    /// and returns how many there are (callers reuse `out` between queries).
     virtual int Query(const Vec3& c, Real r, Real margin, WallContactGeometry* out, int capacity) const = 0;
     /// Largest distance (m) any point of the surface has moved since the last ResetMotion(); the
     /// neighbour lists are rebuilt when it eats up the skin.

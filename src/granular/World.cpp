@@ -563,51 +563,57 @@ void GranularWorld::UpdateWallGeometry()
     // One (sphere, wall) group at a time: ask the wall for its contacts, then give each slot the
     // contact whose direction continues the slot's last one (so history follows a contact sliding
     // onto a neighbouring triangle), and new contacts to free slots.
-#pragma omp parallel for schedule(static) reduction(|| : overflow) if (groups >= kParallelMin)
-    for (std::size_t g = 0; g < groups; ++g)
+#pragma omp parallel reduction(|| : overflow) if (groups >= kParallelMin)
     {
-        const std::uint32_t k0 = mWallGroupStart[g], k1 = mWallGroupStart[g + 1];
-        const SphereKinematics& A = K[KeyFirst(C.key[k0])];
+        // One buffer per thread: a query fills its first n entries and only those are read, so
+        // constructing (zeroing) 8 of them per group, 40 % of this function's own time, bought nothing.
         WallContactGeometry found[kMaxWallSlots];
-        const Wall& wall = *mWalls[KeyWall(C.key[k0])];
-        const int n =
-            wall.removed ? 0 : std::min(wall.Query(A.x, A.r, mRange, found, kMaxWallSlots), kMaxWallSlots);
-        bool taken[kMaxWallSlots] = {};
-        int assigned[kMaxWallSlots];
-        for (std::uint32_t k = k0; k < k1; ++k)
+#pragma omp for schedule(static)
+        for (std::size_t g = 0; g < groups; ++g)
         {
-            int best = -1;
-            Real bestDot = 0.5; // at most 60 degrees between steps
-            if (C.touching[k])
-                for (int j = 0; j < n; ++j)
-                    if (!taken[j] && found[j].normal.dot(C.geometry[k].normal) > bestDot)
-                    {
-                        best = j;
-                        bestDot = found[j].normal.dot(C.geometry[k].normal);
-                    }
-            if (best >= 0) taken[best] = true;
-            assigned[k - k0] = best;
-        }
-        for (int j = 0; j < n; ++j)
-        {
-            if (taken[j]) continue;
-            std::uint32_t k = k0;
-            while (k < k1 && (assigned[k - k0] >= 0 || C.touching[k]))
-                ++k;
-            if (k == k1)
+            const std::uint32_t k0 = mWallGroupStart[g], k1 = mWallGroupStart[g + 1];
+            const SphereKinematics& A = K[KeyFirst(C.key[k0])];
+            const Wall& wall = *mWalls[KeyWall(C.key[k0])];
+            const int n = wall.removed
+                              ? 0
+                              : std::min(wall.Query(A.x, A.r, mRange, found, kMaxWallSlots), kMaxWallSlots);
+            bool taken[kMaxWallSlots] = {};
+            int assigned[kMaxWallSlots];
+            for (std::uint32_t k = k0; k < k1; ++k)
             {
-                // More contacts than slots: the next step rebuilds with more, up to the cap (a
-                // group already at the cap drops its farthest contacts instead of rebuilding).
-                overflow = overflow || (k1 - k0) < std::uint32_t(kMaxWallSlots);
-                continue;
+                int best = -1;
+                Real bestDot = 0.5; // at most 60 degrees between steps
+                if (C.touching[k])
+                    for (int j = 0; j < n; ++j)
+                        if (!taken[j] && found[j].normal.dot(C.geometry[k].normal) > bestDot)
+                        {
+                            best = j;
+                            bestDot = found[j].normal.dot(C.geometry[k].normal);
+                        }
+                if (best >= 0) taken[best] = true;
+                assigned[k - k0] = best;
             }
-            assigned[k - k0] = j;
-            taken[j] = true;
-        }
-        for (std::uint32_t k = k0; k < k1; ++k)
-        {
-            C.present[k] = assigned[k - k0] >= 0;
-            if (C.present[k]) C.geometry[k] = found[assigned[k - k0]];
+            for (int j = 0; j < n; ++j)
+            {
+                if (taken[j]) continue;
+                std::uint32_t k = k0;
+                while (k < k1 && (assigned[k - k0] >= 0 || C.touching[k]))
+                    ++k;
+                if (k == k1)
+                {
+                    // More contacts than slots: the next step rebuilds with more, up to the cap (a
+                    // group already at the cap drops its farthest contacts instead of rebuilding).
+                    overflow = overflow || (k1 - k0) < std::uint32_t(kMaxWallSlots);
+                    continue;
+                }
+                assigned[k - k0] = j;
+                taken[j] = true;
+            }
+            for (std::uint32_t k = k0; k < k1; ++k)
+            {
+                C.present[k] = assigned[k - k0] >= 0;
+                if (C.present[k]) C.geometry[k] = found[assigned[k - k0]];
+            }
         }
     }
     mWallOverflow = mWallOverflow || overflow;
