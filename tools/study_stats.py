@@ -4,6 +4,7 @@ out one way only.
 relative_sd(values): the sample standard deviation of `values` over the magnitude of their mean
 (dimensionless), or None for fewer than two values.
 scatter_between_beds(groups): per case, the relative standard deviation of a mean over bed seeds.
+judge(change, u, limit), combine(verdicts): whether a relative change is within a limit beyond doubt.
 """
 
 
@@ -32,3 +33,19 @@ def scatter_between_beds(groups, quantities):
             d[None] = max(d.values())
         out[q] = d
     return out
+
+
+def judge(change, u, limit):
+    """A relative change with standard uncertainty u against a limit (all dimensionless): 'yes'
+    where it is within the limit even at twice u, 'no' where it exceeds the limit by more than
+    twice u, 'unresolved' otherwise."""
+    if abs(change) + 2 * u <= limit:
+        return "yes"
+    if abs(change) - 2 * u > limit:
+        return "no"
+    return "unresolved"
+
+
+def combine(verdicts):
+    """One verdict for several quantities: 'no' if any is, 'yes' if all are, else 'unresolved'."""
+    return "no" if "no" in verdicts else ("yes" if all(x == "yes" for x in verdicts) else "unresolved")

@@ -42,4 +42,13 @@ runs = {"base": {("1311", 0.2): {q: "10" for q, _ in conv.QUANTITIES}},
         "dt4": {("1311", 0.2): {q: "50" for q, _ in conv.QUANTITIES}}}
 b = conv.bed_scatter(runs)
 check(all(close(b[q][("1311", 0.2)], 0.5 ** 0.5 / 10.5) for q, _ in conv.QUANTITIES), "convergence: base and seed2 only")
+
+# judge: within the limit at twice u, beyond it by more than twice u, or neither; combine: any 'no'
+# wins, all 'yes' needed for 'yes'.
+check(study_stats.judge(0.02, 0.01, 0.05) == "yes" and study_stats.judge(-0.02, 0.015, 0.05) == "yes", "within")
+check(study_stats.judge(0.02, 0.016, 0.05) == "unresolved", "2 + 2 x 1.6 > 5")
+check(study_stats.judge(-0.115, 0.01, 0.10) == "unresolved" and study_stats.judge(-0.125, 0.01, 0.10) == "no", "beyond")
+check(study_stats.combine(["yes", "unresolved", "no"]) == "no" and study_stats.combine(["yes", "yes"]) == "yes"
+      and study_stats.combine(["yes", "unresolved"]) == "unresolved", "combine")
+check(conv.judge(0.06, 0.004) == "no" and conv.judge(0.04, 0.004) == "yes", "convergence judges against 5 %")
 print("study_stats: all checks passed")

@@ -156,7 +156,7 @@ mu = lines["larger mu_s^p raises net traction, lowers gross traction and sinkage
 check("net traction rises: **undecided**" in mu, "a change within the scatter between beds is undecided")
 check("sinkage falls: **holds**" in mu, "a change beyond the scatter stays judged")
 # 1301 and 1311 1.3 % apart: within 10 % at no scatter (above), undecided once each carries the scatter
-# between beds (u about 10 % of their difference); 1301's net traction twice 1311's fails beyond it.
+# between beds (u about 10 % of their means); 1301's net traction twice 1311's fails (below).
 check("**undecided** (within 10 % not shown" in lines["1301 and 1311 nearly identical (e^p insensitive)"],
       "1301/1311 within the scatter")
 # An archive folder (with ABOUT.md) is listed with what it holds; a report made from it says so at the top.
