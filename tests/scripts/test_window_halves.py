@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""tools/window_halves on synthetic results: each half of a case's summary window is averaged on its
+own, the change is second minus first over the window's mean, unfinished cases are left out, and
+tools/validation_report pools the changes with their standard error."""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+tools = os.path.join(here, "..", "..", "tools")
+d = tempfile.mkdtemp(prefix="grit-halves-")
+
+
+def check(cond, what):
+    if not cond:
+        print("FAILED: " + what)
+        sys.exit(1)
+
+
+def fake_case(path, status, net_first, net_second):
+    """A result whose window is wheel_x in [-0.2, 0.2] m, with records outside it that must not count."""
+    os.makedirs(os.path.dirname(path))
+    x = np.linspace(-0.3, 0.3, 61)  # 0.01 m apart: 20 records in [-0.2, 0), 21 in [0, 0.2]
+    net = np.where(x < 0, net_first, net_second)
+    net[np.abs(x) > 0.2 + 1e-9] = 1e6
+    with h5py.File(path, "w") as f:
+        f.attrs["status"] = np.bytes_(status)
+        f.attrs["wall_time_s"] = 10.0
+        ts = f.create_group("timeseries")
+        ts["wheel_x"] = x
+        ts["time"] = np.linspace(0, 6, 61)
+        ts["net_traction"] = net
+        ts["gross_traction"] = np.full(61, 200.0)
+        ts["sinkage"] = 0.01 + 0.001 * x
+        for q in ["slip", "vertical_force"]:
+            ts[q] = np.ones(61)
+        s = f.create_group("summary")
+        s.attrs["window"] = np.bytes_("wheel_x in [-0.2, 0.2] m")
+        for q in ["net_traction", "gross_traction", "sinkage", "slip", "vertical_force"]:
+            g = s.create_group(q)
+            g.attrs["mean"], g.attrs["std"], g.attrs["samples"] = 1.0, 0.0, 41
+
+
+base = os.path.join(d, "base")
+fake_case(os.path.join(base, "1311", "slip_+0.2000", "result.h5"), "finished", 100.0, 110.0)
+fake_case(os.path.join(base, "1311", "seed_2", "slip_+0.2000", "result.h5"), "finished", 100.0, 96.0)
+fake_case(os.path.join(base, "1706", "slip_+0.2000", "result.h5"), "running", 1.0, 2.0)
+val = os.path.join(d, "val")
+os.makedirs(val)
+table = os.path.join(val, "window_halves.csv")
+subprocess.check_call([sys.executable, os.path.join(tools, "window_halves"), "--dir", base, "-o", table],
+                      stdout=subprocess.DEVNULL)
+rows = {r["bed_seed"]: r for r in csv.DictReader(open(table))}
+check(set(rows) == {"", "2"}, "the unfinished case is left out")
+r = rows[""]
+whole = (20 * 100.0 + 21 * 110.0) / 41
+check(abs(float(r["net_traction_N_first"]) - 100) < 1e-12 and abs(float(r["net_traction_N_second"]) - 110) < 1e-12,
+      "halves averaged inside the window only")
+check(abs(float(r["net_traction_N_change"]) - 10 / whole) < 1e-12, "change over the window's mean")
+check(abs(float(r["gross_traction_N_change"])) < 1e-12, "a constant does not drift")
+check(float(r["sinkage_m_change"]) > 0, "a rising sinkage drifts up")
+# The report pools them: net changes +0.095 and -0.041, mean +2.7 %, standard error 6.8 %.
+out = os.path.join(d, "validation.md")
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", val, "-o", out],
+                      stdout=subprocess.DEVNULL)
+text = open(out).read()
+c = [10 / whole, -4 / ((20 * 100.0 + 21 * 96.0) / 41)]
+m = sum(c) / 2
+se = (sum((x - m) ** 2 for x in c) / 2) ** 0.5
+check("averaged over 2 cases" in text and ("net traction %+.1f +- %.1f %%" % (100 * m, 100 * se)) in text,
+      "pooled net traction")
+check("gross traction +0.0 +- 0.0 %" in text, "pooled gross traction")
+check("No mean is shown to drift by more than 5 %, nor yet" in text, "verdict: unresolved")
+os.remove(table)
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", val, "-o", out],
+                      stdout=subprocess.DEVNULL)
+check("Not measured yet: `tools/window_halves`" in open(out).read(), "missing table reported")
+print("window halves: OK")
