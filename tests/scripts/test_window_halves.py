@@ -64,18 +64,33 @@ check(abs(float(r["net_traction_N_first"]) - 100) < 1e-12 and abs(float(r["net_t
 check(abs(float(r["net_traction_N_change"]) - 10 / whole) < 1e-12, "change over the window's mean")
 check(abs(float(r["gross_traction_N_change"])) < 1e-12, "a constant does not drift")
 check(float(r["sinkage_m_change"]) > 0, "a rising sinkage drifts up")
-# The report pools them: net changes +0.095 and -0.041, mean +2.7 %, standard error 6.8 %.
+# The report pools them as a ratio: summed changes (+10 N, -4 N) over summed window means.
 out = os.path.join(d, "validation.md")
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", val, "-o", out],
                       stdout=subprocess.DEVNULL)
 text = open(out).read()
-c = [10 / whole, -4 / ((20 * 100.0 + 21 * 96.0) / 41)]
-m = sum(c) / 2
-se = (sum((x - m) ** 2 for x in c) / 2) ** 0.5
-check("averaged over 2 cases" in text and ("net traction %+.1f +- %.1f %%" % (100 * m, 100 * se)) in text,
+w = [whole, (20 * 100.0 + 21 * 96.0) / 41]
+check(abs(float(rows["2"]["net_traction_N_window"]) - w[1]) < 1e-12, "window mean column")
+ratio = 6.0 / sum(w)
+se = (((10 - ratio * w[0]) ** 2 + (-4 - ratio * w[1]) ** 2) / 2) ** 0.5 / (sum(w) / 2)
+check("summed over 2 cases" in text and ("net traction %+.1f +- %.1f %%" % (100 * ratio, 100 * se)) in text,
       "pooled net traction")
 check("gross traction +0.0 +- 0.0 %" in text, "pooled gross traction")
 check("No mean is shown to drift by more than 5 %, nor yet" in text, "verdict: unresolved")
+# A case whose mean is near zero (gross traction near zero slip) has a huge ratio of its own but
+# weighs by its mean in the pool: gross 1 N -> 3 N about a 2 N mean beside the two 200 N cases.
+fake_case(os.path.join(base, "1311", "slip_-0.0590", "result.h5"), "finished", 100.0, 100.0)
+with h5py.File(os.path.join(base, "1311", "slip_-0.0590", "result.h5"), "a") as f:
+    del f["timeseries/gross_traction"]
+    f["timeseries/gross_traction"] = np.where(f["timeseries/wheel_x"][()] < 0, 1.0, 3.0)
+subprocess.check_call([sys.executable, os.path.join(tools, "window_halves"), "--dir", base, "-o", table],
+                      stdout=subprocess.DEVNULL)
+near = [r for r in csv.DictReader(open(table)) if r["slip"] == "-0.059"][0]
+check(float(near["gross_traction_N_change"]) > 0.9, "its own ratio is near 100 %")
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", val, "-o", out],
+                      stdout=subprocess.DEVNULL)
+gw = (20 * 1.0 + 21 * 3.0) / 41
+check(("gross traction %+.1f" % (100 * 2.0 / (400 + gw))) in open(out).read(), "pooled by its mean")
 os.remove(table)
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", val, "-o", out],
                       stdout=subprocess.DEVNULL)
