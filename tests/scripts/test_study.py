@@ -45,6 +45,7 @@ with tempfile.TemporaryDirectory() as out:
     check(r.returncode != 0 and b"unknown step 'nosuch'" in r.stderr, "an unknown step is refused by name")
 # Two steps never run on one case at once: with 1311's slip sweep running, 1311 at slip 0.2 and the
 # convergence base cases (1311 and 1706 at 0.1 and 0.4) wait, and the next clear step goes instead.
+sys.path.insert(0, tools)  # the study's shared modules (study_tools, ...), as for the script itself
 loader = importlib.machinery.SourceFileLoader("study", os.path.join(tools, "study"))
 spec = importlib.util.spec_from_loader("study", loader)
 study = importlib.util.module_from_spec(spec)
