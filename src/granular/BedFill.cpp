@@ -103,7 +103,8 @@ bool Tilted(const SurfaceStats& s)
     // grain-scale scatter (builder-1 beds were tilted by 0.13 to 0.22 across by their lattice's gap).
     // Three standard errors keep a rough small bed from warning; 0.02 keeps a smooth large one from
     // warning on a tilt that no result would notice.
-    const auto beyond = [](Real slope, Real error) { return std::abs(slope) > std::max(Real(0.02), 3 * error); };
+    const auto beyond = [](Real slope, Real error)
+    { return std::abs(slope) > std::max(Real(0.02), 3 * error); };
     return beyond(s.slopeX, s.slopeXError) || beyond(s.slopeY, s.slopeYError);
 }
 

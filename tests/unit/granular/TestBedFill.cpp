@@ -165,7 +165,8 @@ TEST_CASE("The slopes' standard errors follow from the tops' scatter about the p
 
 TEST_CASE("A bed is tilted where a slope exceeds both 0.02 and three standard errors", "[granular][bed]")
 {
-    const auto surface = [](Real sx, Real ex, Real sy, Real ey) {
+    const auto surface = [](Real sx, Real ex, Real sy, Real ey)
+    {
         SurfaceStats s;
         s.slopeX = sx;
         s.slopeXError = ex;
