@@ -36,6 +36,33 @@ echo "$again"
 [ "$(tail -n +2 "$work/out/summary.csv" | wc -l)" -eq 4 ]
 head -2 "$work/out/summary.csv" | tail -1 | grep -q '^1311,0.1,'
 echo "narrower sweep keeps all 4 rows"
+# A new checkout holds only the committed tables: cases.csv is the record, so a sweep into a folder
+# with no results skips the cases it lists, builds no bed for them, and writes the same summary;
+# the beds' rows are kept too. A case whose row is deleted runs again.
+mkdir -p "$work/fresh"
+cp "$work/out/cases.csv" "$work/out/beds.csv" "$work/fresh/"
+fresh=("$src/tools/sweep" "$src/tests/data/tiny_rig.yaml" --materials 1311,1308 --slips 0.1,0.4 -o "$work/fresh"
+       --set "variables.bed_dir=$work/beds" --grit "$grit")
+kept=$("${fresh[@]}")
+[ "$(echo "$kept" | grep -c 'done before (kept in cases.csv')" -eq 4 ]
+[ ! -e "$work/fresh/1311/bed_log.txt" ] && [ ! -e "$work/fresh/1311/slip_+0.1000/result.h5" ]
+cmp <(sort "$work/out/summary.csv") <(sort "$work/fresh/summary.csv")  # the same rows (the order follows the sweep asked for)
+cmp "$work/out/beds.csv" "$work/fresh/beds.csv"
+grep -v '^1308,0.4,' "$work/fresh/cases.csv" > "$work/fresh/cases.tmp" && mv "$work/fresh/cases.tmp" "$work/fresh/cases.csv"
+rerun=$("${fresh[@]}")
+[ "$(echo "$rerun" | grep -c 'done before (kept in cases.csv')" -eq 3 ]
+[ -f "$work/fresh/1308/slip_+0.4000/result.h5" ] && [ ! -e "$work/fresh/1311/bed_log.txt" ]
+/usr/bin/python3 - "$work/out/cases.csv" "$work/fresh/cases.csv" <<'PY'
+import csv, sys
+own, fresh = ({(r["material"], r["slip"]): r for r in csv.DictReader(open(p))} for p in sys.argv[1:])
+assert own.keys() == fresh.keys() and len(own) == 4
+for k, r in own.items():
+    assert fresh[k]["source"] == "result.h5", (k, fresh[k]["source"])
+    # Deterministic: the rerun case gives the same means as the first run of it.
+    for q in ["net_traction_N", "gross_traction_N", "sinkage_m", "samples"]:
+        assert float(fresh[k][q]) == float(r[q]), (k, q, fresh[k][q], r[q])
+print("a folder with only the tables keeps its cases; a deleted row runs again, with the same numbers")
+PY
 # A case resumed by a grit that did not carry the wall time across the resume (no
 # wall_time_last_process_s, a --resume in its log) has no known wall time: NaN, not the last part's.
 cp -r "$work/out" "$work/old_resume"

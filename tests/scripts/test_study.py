@@ -33,7 +33,8 @@ with tempfile.TemporaryDirectory() as out:
     fake_case(os.path.join(out, "base", "1706", "slip_-0.0590"), "finished")
     fake_case(os.path.join(out, "base", "1706", "slip_+0.5480"), "finished")
     fake_case(os.path.join(out, "longer", "1311", "slip_+0.1000"), "finished")
-    text = subprocess.check_output([os.path.join(tools, "study"), "--list", "-o", out]).decode()
+    # --ledger '': the committed record of this checkout's study stays out of the test's folder.
+    text = subprocess.check_output([os.path.join(tools, "study"), "--list", "-o", out, "--ledger", ""]).decode()
     rows = {line.split()[0]: line.split()[1:4] for line in text.splitlines()}
     check(rows["scatter"] == ["1", "of", "4"], "scatter (1311 and 1706): seed2 of 1311 finished, seed3 running: " + text)
     check(rows["dt4"] == ["1", "of", "3"], "dt4 on seeds 1-3 counts dt4, dt4_s2, dt4_s3: " + text)
@@ -85,12 +86,55 @@ with tempfile.TemporaryDirectory() as out:
         return [sys.executable, "-c", maker] + study.case_dirs(o, step)
 
     study.command = fake_command
-    study.refresh = lambda o, report: refreshed.append(o)
-    sys.argv = ["study", "--only", "s1301,m1301,m1636", "-j", "2", "-o", out]
+    study.refresh = lambda o, report, ledger: refreshed.append(o)
+    sys.argv = ["study", "--only", "s1301,m1301,m1636", "-j", "2", "-o", out, "--ledger", ""]
     study.main()
     check(started[:2] == ["m1301", "m1636"] and started[2] == "s1301" and len(started) == 3,
           "steps in the study's order, s1301 after m1301: %s" % started)
     check(len(refreshed) == 3, "tables refreshed after each step")
     check(all(study.finished(c) for n in ("m1301", "m1636", "s1301") for c in study.case_dirs(out, steps[n])),
           "every case of the steps finished")
+# A new checkout has no out/study: the committed ledger gives each variant folder its cases.csv back,
+# its cases count as finished (and tools/sweep skips them), the folder's summary is made from the
+# kept rows, and the ledger written back holds the same rows.
+import csv  # noqa: E402
+sweep = study.tool_module("sweep")
+with tempfile.TemporaryDirectory() as tmp:
+    out, val = os.path.join(tmp, "out"), os.path.join(tmp, "val")
+    os.makedirs(val)
+    study.VAL, ledger = val, os.path.join(val, "cases_reduced.csv")
+    header = ["variant"] + sweep.COLUMNS + ["bed_seed", "source"]
+
+    def ledger_row(variant, mat, slip, seed, net):
+        r = dict.fromkeys(header, "")
+        r.update(variant=variant, material=mat, slip=slip, bed_seed=seed, net_traction_N=net, samples="619",
+                 seeds="1", source="test")
+        return r
+
+    rows = [ledger_row("base", "1311", "0.2", "", "170.0"), ledger_row("base", "1311", "0.2", "2", "150.0"),
+            ledger_row("dt4", "1311", "0.2", "", "160.0")]
+    with open(ledger, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=header)
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(val, "beds_reduced.csv"), "w") as f:
+        f.write("material,bed_seed,file\n1311,,bed.h5\n")
+    study.restore(out, ledger)
+    check(study.finished(os.path.join(out, "base", "1311", "slip_+0.2000")), "seed 1's kept case is finished")
+    check(study.finished(os.path.join(out, "base", "1311", "seed_2", "slip_+0.2000")), "seed 2's kept case too")
+    check(not study.finished(os.path.join(out, "base", "1311", "seed_3", "slip_+0.2000")), "seed 3 was never run")
+    check(study.finished(os.path.join(out, "dt4", "1311", "slip_+0.2000")), "a variant folder's kept case")
+    check(not study.finished(os.path.join(out, "dt4", "1311", "slip_+0.4000")), "another slip was never run")
+    summary = list(csv.DictReader(open(os.path.join(out, "base", "summary.csv"))))
+    check(len(summary) == 1 and summary[0]["seeds"] == "2" and float(summary[0]["net_traction_N"]) == 160.0,
+          "the base summary averages the two kept seeds: %s" % summary)
+    check(open(os.path.join(out, "base", "beds.csv")).read().endswith("1311,,bed.h5\n"), "the beds' table restored")
+    study.restore(out, ledger)  # a second restore adds nothing
+    check(len(list(csv.DictReader(open(os.path.join(out, "base", "cases.csv"))))) == 2, "no row restored twice")
+    os.remove(ledger)
+    study.write_ledger(out, ledger)
+    back = list(csv.DictReader(open(ledger)))
+    check([(r["variant"], r["bed_seed"], float(r["net_traction_N"]), r["source"]) for r in back] ==
+          [("base", "", 170.0, "test"), ("base", "2", 150.0, "test"), ("dt4", "", 160.0, "test")],
+          "the ledger written back holds every folder's rows, sorted: %s" % back)
 print("study: all checks passed")

@@ -91,6 +91,20 @@ subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"),
                       stdout=subprocess.DEVNULL)
 gw = (20 * 1.0 + 21 * 3.0) / 41
 check(("gross traction %+.1f" % (100 * 2.0 / (400 + gw))) in open(out).read(), "pooled by its mean")
+# A case whose result.h5 is gone (a new checkout holds only the committed table) keeps its row; the
+# cases still on disk are computed again, and a row of the table that no case computes stays too.
+import shutil  # noqa: E402
+before = {(r["material"], r["bed_seed"], r["slip"]): r for r in csv.DictReader(open(table))}
+shutil.rmtree(os.path.join(base, "1311", "seed_2"))
+subprocess.check_call([sys.executable, os.path.join(tools, "window_halves"), "--dir", base, "-o", table],
+                      stdout=subprocess.DEVNULL)
+after = {(r["material"], r["bed_seed"], r["slip"]): r for r in csv.DictReader(open(table))}
+check(after == before and ("1311", "2", "0.2") in after, "the row of a case no longer on disk is kept unchanged")
+os.remove(table)
+subprocess.check_call([sys.executable, os.path.join(tools, "window_halves"), "--dir", base, "-o", table],
+                      stdout=subprocess.DEVNULL)
+check(("1311", "2", "0.2") not in {(r["material"], r["bed_seed"], r["slip"]) for r in csv.DictReader(open(table))},
+      "without a table there is nothing to keep: only the cases on disk")
 os.remove(table)
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", val, "-o", out],
                       stdout=subprocess.DEVNULL)
