@@ -10,6 +10,11 @@ namespace grit
 
 namespace
 {
+// The per-clump helpers below are [[gnu::always_inline]]: GCC kept BodyRotation and KickedMomentumR
+// as calls, which passed the rotation matrix and momenta through memory and serialised clump after
+// clump; inlined, the integration phase of the reduced rig runs 18 % faster with the same bits
+// (docs/performance.md, eleventh session). -ffp-contract=off keeps inlining from changing results.
+
 // Series coefficients as products: a division by a constant is not turned into a multiplication
 // by the compiler (it is not exact), and it costs as much as a square root.
 constexpr Real kSixth = 1.0 / 6.0, k24th = 1.0 / 24.0, k120th = 1.0 / 120.0;
@@ -80,13 +85,15 @@ template <int K> inline void SubFlow(Real h, const Vec3& invI, Quat& q, Vec3& pi
 }
 
 // Angular velocity omega = R diag(1/I) R^T L (rad/s) with the clump's rotation matrix R at hand.
-inline Vec3 AngularVelocityR(const ParticleStore& p, std::size_t c, const Vec3& L, const Mat3& R)
+[[gnu::always_inline]] inline Vec3 AngularVelocityR(const ParticleStore& p, std::size_t c, const Vec3& L,
+                                                    const Mat3& R)
 {
     return R * p.invInertia[c].cwiseProduct(R.transpose() * L);
 }
 
 // KickedMomentum with the rotation matrix of q at hand.
-inline Vec3 KickedMomentumR(const ParticleStore& p, std::size_t c, const Vec3& L0, Real h, const Mat3& R)
+[[gnu::always_inline]] inline Vec3 KickedMomentumR(const ParticleStore& p, std::size_t c, const Vec3& L0,
+                                                   Real h, const Mat3& R)
 {
     Vec3 L = L0 + h * p.torque[c];
     const Real Mr = p.rollingMoment[c];
@@ -113,7 +120,9 @@ inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt);
 // I_p): R(t) = exp(t [L / I_p]x) R0 exp(t [beta e_K]x) with beta = (1/I_K - 1/I_p) pi_K and
 // pi_K = (R0^T L)_K, which is conserved (Landau & Lifshitz, Mechanics, Sec. 33). Both factors are
 // rotations about one fixed axis, so it costs less than the splitting and has no splitting error.
-template <int K> inline Quat AxisymmetricRotation(const Quat& q0, const Vec3& L, const Vec3& invI, Real dt)
+template <int K>
+[[gnu::always_inline]] inline Quat AxisymmetricRotation(const Quat& q0, const Vec3& L, const Vec3& invI,
+                                                        Real dt)
 {
     constexpr int a = (K + 1) % 3;
     const Real piK = (q0.conjugate() * L)[K];
@@ -125,7 +134,7 @@ template <int K> inline Quat AxisymmetricRotation(const Quat& q0, const Vec3& L,
 }
 
 // FreeRotation for a non-isotropic body with 1/I at hand.
-inline Quat SplitRotation(const Quat& q0, const Vec3& L, const Vec3& invI, Real dt)
+[[gnu::always_inline]] inline Quat SplitRotation(const Quat& q0, const Vec3& L, const Vec3& invI, Real dt)
 {
     Quat q = q0;
     Vec3 pi = q.conjugate() * L;
@@ -138,7 +147,8 @@ inline Quat SplitRotation(const Quat& q0, const Vec3& L, const Vec3& invI, Real 
 }
 
 // The rotation step of a non-isotropic body: symmetric about `axis` (0-2) or general (-1).
-inline Quat BodyRotation(const Quat& q0, const Vec3& L, const Vec3& invI, int axis, Real dt)
+[[gnu::always_inline]] inline Quat BodyRotation(const Quat& q0, const Vec3& L, const Vec3& invI, int axis,
+                                                Real dt)
 {
     switch (axis)
     {
@@ -164,7 +174,7 @@ inline Vec3 SphereKick(const Vec3& L, Real rollImpulse)
 }
 
 // Isotropic rotation step, shared with FreeRotation.
-inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt)
+[[gnu::always_inline]] inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt)
 {
     const Real w2 = w.squaredNorm();
     if (w2 == 0) return q0;
