@@ -101,6 +101,13 @@ def convergence_rows():
     return {r["variant"]: r for r in csv.DictReader(open(os.path.join(d, "convergence.csv")))}
 
 
+# No runs under -o (a new checkout): the table already there is not replaced by an empty one.
+with open(os.path.join(d, "convergence.csv"), "w") as f:
+    f.write("committed\n")
+r = subprocess.run([sys.executable, os.path.join(tools, "convergence"), "--report-only", "-o", conv,
+                    "--table", os.path.join(d, "convergence")], capture_output=True)
+check(r.returncode != 0 and b"no runs under" in r.stderr and open(os.path.join(d, "convergence.csv")).read() ==
+      "committed\n", "an empty folder of runs leaves the committed table alone")
 for variant, scale in [("base", 1.0), ("dt2", 1.02), ("dt4", 1.10)]:
     fake_variant(variant, scale)
 rows = convergence_rows()
