@@ -137,4 +137,32 @@ with tempfile.TemporaryDirectory() as tmp:
     check([(r["variant"], r["bed_seed"], float(r["net_traction_N"]), r["source"]) for r in back] ==
           [("base", "", 170.0, "test"), ("base", "2", 150.0, "test"), ("dt4", "", 160.0, "test")],
           "the ledger written back holds every folder's rows, sorted: %s" % back)
+# A derived variant's table ('window', the runs of 'longer' over +-0.45 m) is made from the results
+# on disk at every refresh, so its rows reach the ledger before those results can be lost.
+import numpy as np  # noqa: E402
+with tempfile.TemporaryDirectory() as out:
+    case = os.path.join(out, "longer", "1311", "slip_+0.2000")
+    os.makedirs(case)
+    x = np.linspace(-0.6, 0.6, 121)
+    net = np.where(np.abs(x) <= 0.25 + 1e-9, 100.0, 130.0)
+    with h5py.File(os.path.join(case, "result.h5"), "w") as f:
+        f.attrs["status"] = np.bytes_("finished")
+        f.attrs["wall_time_s"] = 60.0
+        f.attrs["wall_time_last_process_s"] = 60.0
+        ts = f.create_group("timeseries")
+        ts["wheel_x"], ts["time"], ts["net_traction"] = x, np.linspace(0, 12, 121), net
+        for q in ["gross_traction", "sinkage", "slip", "vertical_force"]:
+            ts[q] = np.ones(121)
+        s = f.create_group("summary")
+        s.attrs["window"] = np.bytes_("wheel_x in [-0.25, 0.25] m")
+        for q in ["net_traction", "gross_traction", "sinkage", "slip", "vertical_force"]:
+            g = s.create_group(q)
+            g.attrs["mean"], g.attrs["std"], g.attrs["samples"] = 100.0, 0.0, 51
+    study.derive_tables(out)
+    rows = list(csv.DictReader(open(os.path.join(out, "window", "cases.csv"))))
+    inside = net[(x >= -0.45) & (x <= 0.45)]  # tools/sweep's rule: lo <= wheel_x <= hi
+    check(len(rows) == 1 and abs(float(rows[0]["net_traction_N"]) - inside.mean()) < 1e-9 and
+          int(rows[0]["samples"]) == len(inside), "the window variant re-averages longer's run: %s" % rows)
+    check(sweep.WINDOW is None, "the sweep module's window is put back")
+    check(not os.path.exists(os.path.join(out, "longer", "cases.csv")), "the runs' own table is not touched")
 print("study: all checks passed")
