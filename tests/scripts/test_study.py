@@ -11,6 +11,8 @@ import tempfile
 
 import h5py
 
+import fake_result  # tests/scripts, beside this file
+
 tools = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
 
 
@@ -145,19 +147,8 @@ with tempfile.TemporaryDirectory() as out:
     os.makedirs(case)
     x = np.linspace(-0.6, 0.6, 121)
     net = np.where(np.abs(x) <= 0.25 + 1e-9, 100.0, 130.0)
-    with h5py.File(os.path.join(case, "result.h5"), "w") as f:
-        f.attrs["status"] = np.bytes_("finished")
-        f.attrs["wall_time_s"] = 60.0
-        f.attrs["wall_time_last_process_s"] = 60.0
-        ts = f.create_group("timeseries")
-        ts["wheel_x"], ts["time"], ts["net_traction"] = x, np.linspace(0, 12, 121), net
-        for q in ["gross_traction", "sinkage", "slip", "vertical_force"]:
-            ts[q] = np.ones(121)
-        s = f.create_group("summary")
-        s.attrs["window"] = np.bytes_("wheel_x in [-0.25, 0.25] m")
-        for q in ["net_traction", "gross_traction", "sinkage", "slip", "vertical_force"]:
-            g = s.create_group(q)
-            g.attrs["mean"], g.attrs["std"], g.attrs["samples"] = 100.0, 0.0, 51
+    fake_result.write(os.path.join(case, "result.h5"), "finished",
+                      {"wheel_x": x, "time": np.linspace(0, 12, 121), "net_traction": net}, (-0.25, 0.25))
     study.derive_tables(out)
     rows = list(csv.DictReader(open(os.path.join(out, "window", "cases.csv"))))
     inside = net[(x >= -0.45) & (x <= 0.45)]  # tools/sweep's rule: lo <= wheel_x <= hi

@@ -11,6 +11,8 @@ import tempfile
 import h5py
 import numpy as np
 
+import fake_result
+
 here = os.path.dirname(os.path.abspath(__file__))
 tools = os.path.join(here, "..", "..", "tools")
 d = tempfile.mkdtemp(prefix="grit-halves-")
@@ -28,22 +30,9 @@ def fake_case(path, status, net_first, net_second):
     x = np.linspace(-0.3, 0.3, 61)  # 0.01 m apart: 20 records in [-0.2, 0), 21 in [0, 0.2]
     net = np.where(x < 0, net_first, net_second)
     net[np.abs(x) > 0.2 + 1e-9] = 1e6
-    with h5py.File(path, "w") as f:
-        f.attrs["status"] = np.bytes_(status)
-        f.attrs["wall_time_s"] = 10.0
-        ts = f.create_group("timeseries")
-        ts["wheel_x"] = x
-        ts["time"] = np.linspace(0, 6, 61)
-        ts["net_traction"] = net
-        ts["gross_traction"] = np.full(61, 200.0)
-        ts["sinkage"] = 0.01 + 0.001 * x
-        for q in ["slip", "vertical_force"]:
-            ts[q] = np.ones(61)
-        s = f.create_group("summary")
-        s.attrs["window"] = np.bytes_("wheel_x in [-0.2, 0.2] m")
-        for q in ["net_traction", "gross_traction", "sinkage", "slip", "vertical_force"]:
-            g = s.create_group(q)
-            g.attrs["mean"], g.attrs["std"], g.attrs["samples"] = 1.0, 0.0, 41
+    fake_result.write(path, status, {"wheel_x": x, "time": np.linspace(0, 6, 61), "net_traction": net,
+                                     "gross_traction": np.full(61, 200.0), "sinkage": 0.01 + 0.001 * x},
+                      (-0.2, 0.2))
 
 
 base = os.path.join(d, "base")
