@@ -9,9 +9,7 @@
 #ifndef GRIT_VERSION_TEXT
 #define GRIT_VERSION_TEXT "unknown"
 #endif
-#ifndef GRIT_GIT_COMMIT
-#define GRIT_GIT_COMMIT "unknown"
-#endif
+#include "GritCommit.h" // GRIT_GIT_COMMIT, written at every build (src/io/CommitId.cmake)
 
 namespace grit
 {

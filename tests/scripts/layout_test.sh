@@ -6,6 +6,12 @@ grit="$1"; src="$2"; work="$3"
 rm -rf "$work/drop" "$work/wheel"; mkdir -p "$work"
 "$grit" run "$src/tests/scenes/chung_ooi_2_al_plane.yaml" -o "$work/drop" --quiet --set output.snapshot_every=100
 /usr/bin/python3 "$src/tests/scripts/check_layout.py" "$work/drop/result.h5"
+# The result names the commit the binary was built from (found at build time, not configure time:
+# a build after a commit once kept naming the commit it was configured at).
+if head=$(git -C "$src" rev-parse --short=12 HEAD 2>/dev/null); then
+  recorded=$(/usr/bin/python3 -c "import h5py, sys; print(h5py.File(sys.argv[1], 'r').attrs['git_commit'].decode())"              "$work/drop/result.h5")
+  [ "${recorded%-dirty}" = "$head" ] || { echo "git_commit is '$recorded', the source tree is at $head"; exit 1; }
+fi
 "$grit" run "$src/tests/scenes/wheel_rest.yaml" -o "$work/wheel" --quiet --set variables.bed_dir="$work/beds" \
   --set solver.end_time=0.02 --set output.snapshot_every=300 --set 'output.summary={time: [0.01, 0.02]}' --set 'expect=[]'
 /usr/bin/python3 "$src/tests/scripts/check_layout.py" "$work/wheel/result.h5" --wheel
