@@ -88,12 +88,16 @@ with tempfile.TemporaryDirectory() as out:
         return [sys.executable, "-c", maker] + study.case_dirs(o, step)
 
     study.command = fake_command
-    study.refresh = lambda o, report, ledger: refreshed.append(o)
+    every = sorted(set(c for n in ("m1301", "m1636", "s1301") for c in study.case_dirs(out, steps[n])))
+    # Each refresh notes how many of the steps' cases were finished when it ran.
+    study.refresh = lambda o, report, ledger: refreshed.append(sum(map(study.finished, every)))
     sys.argv = ["study", "--only", "s1301,m1301,m1636", "-j", "2", "-o", out, "--ledger", ""]
     study.main()
     check(started[:2] == ["m1301", "m1636"] and started[2] == "s1301" and len(started) == 3,
           "steps in the study's order, s1301 after m1301: %s" % started)
-    check(len(refreshed) == 3, "tables refreshed after each step")
+    # m1301 and m1636 run at once and may end between the same two polls, which share one refresh.
+    check(2 <= len(refreshed) <= 3 and refreshed[-1] == len(every) and refreshed == sorted(refreshed),
+          "tables refreshed as steps end, the last with every case: %s" % refreshed)
     check(all(study.finished(c) for n in ("m1301", "m1636", "s1301") for c in study.case_dirs(out, steps[n])),
           "every case of the steps finished")
 # A new checkout has no out/study: the committed ledger gives each variant folder its cases.csv back,
