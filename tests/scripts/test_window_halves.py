@@ -4,6 +4,7 @@ own, the change is second minus first over the window's mean, unfinished cases a
 tools/validation_report pools the changes with their standard error."""
 import csv
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -80,9 +81,28 @@ subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"),
                       stdout=subprocess.DEVNULL)
 gw = (20 * 1.0 + 21 * 3.0) / 41
 check(("gross traction %+.1f" % (100 * 2.0 / (400 + gw))) in open(out).read(), "pooled by its mean")
+# Split by slip: below 0.2 (the -0.059 case and two more whose net traction rises 100 -> 130 N) and
+# from 0.2 up (the two cases above), each pooled on its own.
+for slip in ["+0.0500", "+0.1000"]:
+    fake_case(os.path.join(base, "1311", "slip_" + slip, "result.h5"), "finished", 100.0, 130.0)
+subprocess.check_call([sys.executable, os.path.join(tools, "window_halves"), "--dir", base, "-o", table],
+                      stdout=subprocess.DEVNULL)
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", val, "-o", out],
+                      stdout=subprocess.DEVNULL)
+text = open(out).read()
+low = [r for r in csv.DictReader(open(table)) if float(r["slip"]) < 0.2]
+d = sum(float(r["net_traction_N_second"]) - float(r["net_traction_N_first"]) for r in low)
+check(len(low) == 3 and abs(d - 60) < 1e-9, "the low-slip group's net traction rises 60 N in all")
+ratio = d / sum(abs(float(r["net_traction_N_window"])) for r in low)
+check(("below slip 0.2, 3 cases: net traction %+.1f" % (100 * ratio)) in text and "from slip 0.2 up, 2 cases" in text,
+      "drift pooled by slip group")
+for slip in ["+0.0500", "+0.1000"]:
+    shutil.rmtree(os.path.join(base, "1311", "slip_" + slip))
+os.remove(table)
+subprocess.check_call([sys.executable, os.path.join(tools, "window_halves"), "--dir", base, "-o", table],
+                      stdout=subprocess.DEVNULL)
 # A case whose result.h5 is gone (a new checkout holds only the committed table) keeps its row; the
 # cases still on disk are computed again, and a row of the table that no case computes stays too.
-import shutil  # noqa: E402
 before = {(r["material"], r["bed_seed"], r["slip"]): r for r in csv.DictReader(open(table))}
 shutil.rmtree(os.path.join(base, "1311", "seed_2"))
 subprocess.check_call([sys.executable, os.path.join(tools, "window_halves"), "--dir", base, "-o", table],
