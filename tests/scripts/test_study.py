@@ -42,8 +42,8 @@ with tempfile.TemporaryDirectory() as out:
     check(rows["dt4"] == ["1", "of", "3"], "dt4 on seeds 1-3 counts dt4, dt4_s2, dt4_s3: " + text)
     check(rows["s1706"] == ["2", "of", "10"], "the paper's slips, -0.059 and 0.548 in the base folder: " + text)
     check(rows["m1706"] == ["0", "of", "1"], "slip 0.2 of 1706 not run: " + text)
-    # 'window' is derived from 'longer' and has no folder of its own: 2 materials x 3 slips.
-    check(rows["longer"] == ["1", "of", "6"], "longer and its derived window: " + text)
+    # 'window' is derived from 'longer' and has no folder of its own: 2 materials x 4 slips.
+    check(rows["longer"] == ["1", "of", "8"], "longer and its derived window: " + text)
     r = subprocess.run([os.path.join(tools, "study"), "--only", "nosuch", "-o", out], capture_output=True)
     check(r.returncode != 0 and b"unknown step 'nosuch'" in r.stderr, "an unknown step is refused by name")
 # Two steps never run on one case at once: with 1311's slip sweep running, 1311 at slip 0.2 and the
