@@ -5,9 +5,16 @@ write(path, status, series, window): series maps timeseries column -> array (whe
 among them; any of net_traction, gross_traction, sinkage, slip, vertical_force left out is ones);
 window is the summary window's (lo, hi) in m of wheel_x. The summary's means are placeholders: a
 tool that must average the series itself cannot pass by reading them.
+
+TOOLS is the tools folder; check(cond, what) ends the test with "FAILED: what" unless cond.
 """
+import os
+import sys
+
 import h5py
 import numpy as np
+
+TOOLS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
 
 QUANTITIES = ["net_traction", "gross_traction", "sinkage", "slip", "vertical_force"]
 
@@ -26,3 +33,9 @@ def write(path, status, series, window):
         for q in QUANTITIES:
             g = s.create_group(q)
             g.attrs["mean"], g.attrs["std"], g.attrs["samples"] = 1.0, 0.0, n
+
+
+def check(cond, what):
+    if not cond:
+        print("FAILED: " + what)
+        sys.exit(1)

@@ -8,8 +8,10 @@ import subprocess
 import sys
 import tempfile
 
-here = os.path.dirname(os.path.abspath(__file__))
-tools = os.path.join(here, "..", "..", "tools")
+import fake_result
+from fake_result import check
+
+tools = fake_result.TOOLS
 d = tempfile.mkdtemp(prefix="grit-report-")
 cols = ["material", "slip", "net_traction_N", "net_traction_std_N", "gross_traction_N", "gross_traction_std_N",
         "sinkage_m", "sinkage_std_m", "actual_slip", "actual_slip_std", "vertical_force_N", "samples", "wall_time_s"]
@@ -23,12 +25,6 @@ with open(os.path.join(d, "sweep_reduced.csv"), "w", newline="") as f:
     for m, (n, g, z) in values.items():
         for s in [0.1, 0.3]:
             w.writerow([m, s, n * s, 1, g, 1, z, 0.001, s, 0.01, 980, 10, 600])
-
-
-def check(cond, what):
-    if not cond:
-        print("FAILED: " + what)
-        sys.exit(1)
 
 
 out = os.path.join(d, "validation.md")

@@ -13,16 +13,10 @@ import h5py
 import numpy as np
 
 import fake_result
+from fake_result import check
 
-here = os.path.dirname(os.path.abspath(__file__))
-tools = os.path.join(here, "..", "..", "tools")
+tools = fake_result.TOOLS
 d = tempfile.mkdtemp(prefix="grit-halves-")
-
-
-def check(cond, what):
-    if not cond:
-        print("FAILED: " + what)
-        sys.exit(1)
 
 
 def fake_case(path, status, net_first, net_second):
