@@ -66,7 +66,7 @@ def main():
         axes[-1][col].set_xlabel("wheel x (m)")
         axes[0][col].legend(fontsize=7, title="slip", title_fontsize=7)
     fig.tight_layout()
-    fig.savefig(a.output, dpi=110)
+    fig.savefig(a.output, dpi=80)
     print("wrote %s (%d materials, %d cases)" % (a.output, len(materials), sum(len(v) for v in cases.values())))
 
 
