@@ -164,8 +164,10 @@ with tempfile.TemporaryDirectory() as out:
 with tempfile.TemporaryDirectory() as out:
     table = os.path.join(out, "sweep_reduced.csv")
     with open(table, "w") as f:
-        f.write("material,slip,net_traction_N\n1706,0.2,1\n1311,0.458,2\n1311,-0.059,3\n1311,0.1,4\n1311,0.05,5\n1311,-0.1,6\n")
+        f.write("\n".join(["material,slip,net_traction_N", "1706,0.2,1", "1311,0.458,2", "1311,-0.059,3", "1311,0.1,4",
+                           "1311,0.05,5", "1311,-0.1,6"]) + "\n")
     study.sort_sweep_table(table)
-    check(open(table).read().split() == ["material,slip,net_traction_N", "1311,-0.1,6", "1311,-0.059,3", "1311,0.05,5", "1311,0.1,4",
-                                         "1311,0.458,2", "1706,0.2,1"], "sweep table sorted: " + open(table).read())
+    check(open(table).read().split() == ["material,slip,net_traction_N", "1311,-0.1,6", "1311,-0.059,3", "1311,0.05,5",
+                                         "1311,0.1,4", "1311,0.458,2", "1706,0.2,1"],
+          "sweep table sorted: " + open(table).read())
 print("study: all checks passed")
