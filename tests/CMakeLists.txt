@@ -67,6 +67,7 @@ add_test(NAME tools.r2 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scri
 add_test(NAME tools.study_materials COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_study_materials.py)
 add_test(NAME tools.study_stats COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_study_stats.py)
 add_test(NAME tools.study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_study.py)
+add_test(NAME tools.study_cost COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_study_cost.py $<TARGET_FILE:grit>)
 add_test(NAME tools.validation_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_validation_report.py)
 add_test(NAME tools.window_halves COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_window_halves.py)
 add_test(NAME tools.run_in COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_run_in.py)
