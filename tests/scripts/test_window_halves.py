@@ -85,9 +85,9 @@ subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"),
                       stdout=subprocess.DEVNULL)
 text = open(out).read()
 low = [r for r in csv.DictReader(open(table)) if float(r["slip"]) < 0.2]
-d = sum(float(r["net_traction_N_second"]) - float(r["net_traction_N_first"]) for r in low)
-check(len(low) == 3 and abs(d - 60) < 1e-9, "the low-slip group's net traction rises 60 N in all")
-ratio = d / sum(abs(float(r["net_traction_N_window"])) for r in low)
+rise = sum(float(r["net_traction_N_second"]) - float(r["net_traction_N_first"]) for r in low)
+check(len(low) == 3 and abs(rise - 60) < 1e-9, "the low-slip group's net traction rises 60 N in all")
+ratio = rise / sum(abs(float(r["net_traction_N_window"])) for r in low)
 check(("below slip 0.2, 3 cases: net traction %+.1f" % (100 * ratio)) in text and "from slip 0.2 up, 2 cases" in text,
       "drift pooled by slip group")
 for slip in ["+0.0500", "+0.1000"]:
