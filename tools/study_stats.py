@@ -1,37 +1,70 @@
 """Statistics the study's tools share, so that a number such as the scatter between beds is worked
 out one way only.
 
-relative_sd(values): the sample standard deviation of `values` over the magnitude of their mean
-(dimensionless), or None for fewer than two values.
-scatter_between_beds(groups): per case, the relative standard deviation of a mean over bed seeds.
+sample_sd(values): the sample standard deviation of `values` (their units), or None for fewer than two.
+scatter_between_beds(groups): per quantity, the scatter of a mean over bed seeds (a BedScatter: the
+standard deviation, in the quantity's units, at the slips repeated and carried to any other slip).
 judge(change, u, limit), combine(verdicts): whether a relative change is within a limit beyond doubt.
 """
 
 
-def relative_sd(values):
-    """Sample standard deviation over |mean| (dimensionless); None where fewer than two values."""
+def sample_sd(values):
+    """Sample standard deviation of values (numbers or their text), in their units; None where fewer
+    than two."""
     x = [float(v) for v in values]
     if len(x) < 2:
         return None
     m = sum(x) / len(x)
-    return (sum((y - m) ** 2 for y in x) / (len(x) - 1)) ** 0.5 / max(abs(m), 1e-12)
+    return (sum((y - m) ** 2 for y in x) / (len(x) - 1)) ** 0.5
+
+
+class BedScatter:
+    """The scatter between equally valid beds of one quantity: the standard deviation of a case's
+    mean over bed seeds, in the quantity's units (N or m), measured at the slips some case was
+    repeated at and carried to any slip.
+
+    It is taken in the quantity's units, not in proportion to the mean: the windows' own standard
+    errors stay at 5 to 11 N of net traction and 0.3 to 0.8 mm of sinkage from slip -0.059 to 0.548
+    while the means run from -150 to 220 N and 9 to 25 mm, so a proportional floor would vanish where
+    net traction crosses zero (docs/notes.md, thirteenth session). At a slip repeated on several
+    materials the largest stands for all of them: three seeds give a standard deviation known only to
+    within about a factor of two. Between repeated slips it is interpolated linearly in slip, and
+    beyond them held at the nearest one's."""
+
+    def __init__(self, by_case):
+        self.by_case = dict(by_case)  # (material, slip) -> standard deviation
+        by_slip = {}
+        for (_, slip), sd in self.by_case.items():
+            by_slip[float(slip)] = max(sd, by_slip.get(float(slip), 0.0))
+        self.by_slip = sorted(by_slip.items())
+
+    def __bool__(self):
+        return bool(self.by_slip)
+
+    def at(self, slip):
+        """The standard deviation carried to `slip`; 0 where nothing was repeated."""
+        pts, x = self.by_slip, float(slip)
+        if not pts:
+            return 0.0
+        if x <= pts[0][0]:
+            return pts[0][1]
+        for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+            if x <= x1:
+                return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+        return pts[-1][1]
 
 
 def scatter_between_beds(groups, quantities):
-    """groups: case key -> rows (dicts) of the base rig's runs of that case, one per bed seed.
-    Returns quantity -> {case key: relative standard deviation over the seeds, None: the largest of
-    them}; cases run on one seed only are left out, and a quantity with no repeated case maps to {}.
-    The largest stands in for cases not repeated: one bed's mean is one sample of that scatter."""
+    """groups: (material, slip) -> rows (dicts) of the base rig's runs of that case, one per bed seed.
+    Returns quantity -> BedScatter of the cases run on more than one seed (empty where none was)."""
     out = {}
     for q in quantities:
         d = {}
         for key, rows in groups.items():
-            s = relative_sd(r[q] for r in rows)
+            s = sample_sd(r[q] for r in rows)
             if s is not None:
                 d[key] = s
-        if d:
-            d[None] = max(d.values())
-        out[q] = d
+        out[q] = BedScatter(d)
     return out
 
 

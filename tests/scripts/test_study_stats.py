@@ -20,17 +20,22 @@ def close(a, b):
     return abs(a - b) <= 1e-12 * max(1.0, abs(b))
 
 
-# 9, 10, 11: sample sd 1, mean 10 -> 0.1; a negative mean divides by its magnitude.
-check(close(study_stats.relative_sd([9, 10, 11]), 0.1), "relative sd of 9, 10, 11")
-check(close(study_stats.relative_sd(["-9", "-11"]), 2 ** 0.5 / 10), "relative sd of -9, -11 (read from text)")
-check(study_stats.relative_sd([5.0]) is None and study_stats.relative_sd([]) is None, "one value has no scatter")
+# 9, 10, 11: sample sd 1 (their units, whatever the mean's sign).
+check(close(study_stats.sample_sd([9, 10, 11]), 1.0), "sample sd of 9, 10, 11")
+check(close(study_stats.sample_sd(["-9", "-11"]), 2 ** 0.5), "sample sd of -9, -11 (read from text)")
+check(study_stats.sample_sd([5.0]) is None and study_stats.sample_sd([]) is None, "one value has no scatter")
 
+# sd 1 at (1311, 0.2), 50^0.5 at (1311, 0.4) and 3 at (1706, 0.2); 1706 at 0.5 is on one seed only.
 groups = {("1311", 0.2): [{"q": 9}, {"q": 10}, {"q": 11}], ("1311", 0.4): [{"q": 20}, {"q": 30}],
-          ("1706", 0.2): [{"q": 1}]}
-s = study_stats.scatter_between_beds(groups, ["q"])
-check(set(s["q"]) == {("1311", 0.2), ("1311", 0.4), None}, "cases on one seed are left out")
-check(close(s["q"][("1311", 0.4)], 50 ** 0.5 / 25) and close(s["q"][None], 50 ** 0.5 / 25), "the largest stands in")
-check(study_stats.scatter_between_beds({("1311", 0.2): [{"q": 1}]}, ["q"]) == {"q": {}}, "nothing repeated")
+          ("1706", 0.2): [{"q": -3}, {"q": 3}, {"q": 0}], ("1706", 0.5): [{"q": 1}]}
+s = study_stats.scatter_between_beds(groups, ["q"])["q"]
+check(set(s.by_case) == {("1311", 0.2), ("1311", 0.4), ("1706", 0.2)}, "cases on one seed are left out")
+check(len(s.by_slip) == 2 and close(s.at(0.2), 3.0), "the largest over materials at a slip stands for all")
+check(close(s.at(0.3), 0.5 * (3.0 + 50 ** 0.5)) and close(s.at(0.25), 3.0 + 0.25 * (50 ** 0.5 - 3.0)),
+      "linear in slip between the slips repeated")
+check(close(s.at(-0.059), 3.0) and close(s.at(0.548), 50 ** 0.5), "held at the nearest repeated slip beyond them")
+none = study_stats.scatter_between_beds({("1311", 0.2): [{"q": 1}]}, ["q"])["q"]
+check(not none and none.at(0.2) == 0.0, "nothing repeated: no floor")
 
 # Both tools reach the same number through the module.
 loader = importlib.machinery.SourceFileLoader("convergence", os.path.join(tools, "convergence"))
@@ -41,7 +46,7 @@ runs = {"base": {("1311", 0.2): {q: "10" for q, _ in conv.QUANTITIES}},
         "seed2": {("1311", 0.2): {q: "11" for q, _ in conv.QUANTITIES}},
         "dt4": {("1311", 0.2): {q: "50" for q, _ in conv.QUANTITIES}}}
 b = conv.bed_scatter(runs)
-check(all(close(b[q][("1311", 0.2)], 0.5 ** 0.5 / 10.5) for q, _ in conv.QUANTITIES), "convergence: base and seed2 only")
+check(all(close(b[q].at(0.2), 0.5 ** 0.5) for q, _ in conv.QUANTITIES), "convergence: base and seed2 only")
 
 # judge: within the limit at twice u, beyond it by more than twice u, or neither; combine: any 'no'
 # wins, all 'yes' needed for 'yes'.

@@ -32,6 +32,22 @@ subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"),
 text = open(out).read()
 lines = {ln.split("*:")[0].strip("- *"): ln for ln in text.splitlines() if ln.startswith("- *")}
 check("**holds**" in lines["1301 and 1311 nearly identical (e^p insensitive)"], "1301/1311 should hold")
+# Net traction that changes sign: 1311 at -100 and +100 N (mean 0), 1301 4 N higher on average. Read
+# against 1311's mean magnitude (100 N) that is 4 %, nearly identical; against its mean it would be
+# infinite.
+d2 = tempfile.mkdtemp(prefix="grit-report-sign-")
+with open(os.path.join(d2, "sweep_reduced.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(cols)
+    for m, nets in [("1311", (-100, 100)), ("1301", (-95, 103))]:
+        for s, n in zip([-0.059, 0.3], nets):
+            w.writerow([m, s, n, 1, 280, 1, 0.025, 0.001, s, 0.01, 980, 10, 600])
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d2, "-o",
+                       os.path.join(d2, "validation.md")], stdout=subprocess.DEVNULL)
+sign = [ln for ln in open(os.path.join(d2, "validation.md")).read().splitlines()
+        if ln.startswith("- *1301 and 1311")][0]
+check("**holds**" in sign and "net_traction_N 4 vs 0 (4.0 %, uncertainty 0.0 %)" in sign,
+      "a difference read against the mean magnitude where net traction changes sign")
 mu = lines["larger mu_s^p raises net traction, lowers gross traction and sinkage"]
 check("net traction rises: **does not hold**" in mu, "net traction with mu_s should fail")
 check("gross traction falls: **holds**" in mu and "sinkage falls: **holds**" in mu, "gross and sinkage should hold")
@@ -110,16 +126,17 @@ rows = convergence_rows()
 check(abs(float(rows["dt2"]["net_traction_N_change_u"]) - 2 ** 0.5 / 100) < 1e-4, "window-only uncertainty")
 check(rows["dt2"]["within_5pct"] == "yes" and rows["dt4"]["within_5pct"] == "no", "5 % flags")
 check(rows["base"]["within_5pct"] == "", "base is not judged")
-# A repeat on seed 2 measures the scatter between beds (5.1 % of net traction). From then on every
-# mean carries it, on its own bed (deeper) or on the base run's (dt2): two runs on one bed are
-# nearly independent samples, so dt2's 2 % is no longer shown within 5 %.
+# A repeat on seed 2 measures the scatter between beds (sd 7 / sqrt 2 N of net traction at 100 and 93
+# N). From then on every mean carries it, in newtons, on its own bed (deeper) or on the base run's
+# (dt2): two runs on one bed are nearly independent samples, so dt2's 2 % is no longer shown within
+# 5 %. Each change's u is then sqrt(2) x 4.95 N over the base's 100 N: 7 %.
 for variant, scale in [("deeper", 1.04), ("seed2", 0.93), ("dt4_s2", 0.93 * 1.09)]:
     fake_variant(variant, scale)
 rows = convergence_rows()
 check(abs(float(rows["deeper"]["net_traction_N_change"]) - 0.04) < 1e-9, "deeper change")
 check(rows["deeper"]["within_5pct"] == "unresolved", "a change within twice its uncertainty of 5 % is unresolved")
-check(float(rows["deeper"]["net_traction_N_change_u"]) > 0.07, "own bed carries the scatter between beds")
-check(float(rows["dt2"]["net_traction_N_change_u"]) > 0.07 and rows["dt2"]["within_5pct"] == "unresolved",
+check(abs(float(rows["deeper"]["net_traction_N_change_u"]) - 0.07) < 1e-4, "own bed carries the scatter between beds")
+check(abs(float(rows["dt2"]["net_traction_N_change_u"]) - 0.07) < 1e-4 and rows["dt2"]["within_5pct"] == "unresolved",
       "the base run's bed carries it too")
 # dt4 on seed 2 is paired with the base rig on seed 2, not seed 1.
 check(abs(float(rows["dt4_s2"]["net_traction_N_change"]) - 0.09) < 1e-9 and rows["dt4_s2"]["bed_seed"] == "2",
@@ -151,15 +168,19 @@ text = open(out).read()
 check("Scatter between bed samples (1 repeat of base cases" in text and "net traction 7.0 %" in text, "seed scatter")
 check("Of 4 variant runs, 0 are shown to move every mean by at most 5 %, 0 to move some mean by more, and 4 are "
       "unresolved" in text, "seed repeats are not variant cases")
-# With that scatter between beds (5.1 % relative standard deviation of net traction), the 1311 -> 1706
+# With that scatter between beds (4.95 N of net traction, held at every slip), the 1311 -> 1706
 # fall of net traction (-2 N of 30 N, one bed each) is no longer told apart from it, while the
 # larger changes stay judged.
+check("(the standard deviation over the seeds of the repeated cases of the convergence table, the largest over "
+      "materials at a slip: at slip 0.2: net traction 4.9 N, gross traction 9.9 N, sinkage 0.99 mm;" in text,
+      "the floor's values in the findings' text")
 lines = {ln.split("*:")[0].strip("- *"): ln for ln in text.splitlines() if ln.startswith("- *")}
 mu = lines["larger mu_s^p raises net traction, lowers gross traction and sinkage"]
 check("net traction rises: **undecided**" in mu, "a change within the scatter between beds is undecided")
 check("sinkage falls: **holds**" in mu, "a change beyond the scatter stays judged")
 # 1301 and 1311 1.3 % apart: within 10 % at no scatter (above), undecided once each carries the scatter
-# between beds (u about 10 % of their means); 1301's net traction twice 1311's fails (below).
+# between beds (2u about 11 % of their sinkage: sqrt(2) x 0.99 mm of 25 mm); 1301's net traction
+# twice 1311's fails (below).
 check("**undecided** (within 10 % not shown" in lines["1301 and 1311 nearly identical (e^p insensitive)"],
       "1301/1311 within the scatter")
 # An archive folder (with ABOUT.md) is listed with what it holds; a report made from it says so at the top.
