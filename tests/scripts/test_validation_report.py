@@ -165,7 +165,8 @@ rows = convergence_rows()
 # A repeat on another bed seed is reported as scatter, not counted as a variant case.
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
 text = open(out).read()
-check("Scatter between bed samples (1 repeat of base cases" in text and "net traction 7.0 %" in text, "seed scatter")
+check("the largest change of each mean against the seed-1 run): at slip 0.2 (1 repeat): net traction 7.0 % (7.0 N), "
+      "gross traction 7.0 % (14.0 N), sinkage 7.0 % (1.40 mm)." in text, "seed scatter")
 check("Of 4 variant runs, 0 are shown to move every mean by at most 5 %, 0 to move some mean by more, and 4 are "
       "unresolved" in text, "seed repeats are not variant cases")
 # With that scatter between beds (4.95 N of net traction, held at every slip), the 1311 -> 1706
