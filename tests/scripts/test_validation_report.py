@@ -45,11 +45,20 @@ with open(os.path.join(d2, "sweep_reduced.csv"), "w", newline="") as f:
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d2, "-o",
                        os.path.join(d2, "validation.md")], stdout=subprocess.DEVNULL)
 sign = [ln for ln in open(os.path.join(d2, "validation.md")).read().splitlines()
-        if ln.startswith("- *1301 and 1311")][0]
+        if ln.startswith("- *1301 and 1311")][-1]  # the findings' line; the first is the summary's
 check("**holds**" in sign and "net_traction_N 4 vs 0 (4.0 %, uncertainty 0.0 %)" in sign,
       "a difference read against the mean magnitude where net traction changes sign")
 mu = lines["larger mu_s^p raises net traction, lowers gross traction and sinkage"]
 check("net traction rises: **does not hold**" in mu, "net traction with mu_s should fail")
+# The summary at the top: slips run per material and each finding's verdicts alone.
+summary = text.split("## Summary\n\n")[1].split("\n\n")[0]
+check("- Slip sweeps on the reduced rig, the paper's 10 slips run per material: 1111 2, 1311 2, 1301 2, 1706 2, "
+      "1636 2, 1308 2." in summary, "summary: slips per material")
+check("- *larger mu_s^p raises net traction, lowers gross traction and sinkage*: net traction rises: **does not hold**; "
+      "gross traction falls: **holds**; sinkage falls: **holds**." in summary, "summary: verdicts alone")
+check("- *JKR materials over-predict net traction*: 1308 above 1311: **does not hold** (2 common slips)." in summary,
+      "summary: JKR")
+check("- Reduced rig against larger rigs: no variant run yet." in summary, "summary: no convergence table yet")
 check("gross traction falls: **holds**" in mu and "sinkage falls: **holds**" in mu, "gross and sinkage should hold")
 check("sinkage lower: **holds**" in lines["non-zero mu_r^p (1636) lowers sinkage and raises net traction"], "1636")
 check("**does not hold**" in lines["JKR materials over-predict net traction"], "JKR should fail here")
@@ -169,6 +178,8 @@ check("the largest change of each mean against the seed-1 run): at slip 0.2 (1 r
       "gross traction 7.0 % (14.0 N), sinkage 7.0 % (1.40 mm)." in text, "seed scatter")
 check("Of 4 variant runs, 0 are shown to move every mean by at most 5 %, 0 to move some mean by more, and 4 are "
       "unresolved" in text, "seed repeats are not variant cases")
+check("- Reduced rig against larger rigs: 0 of 4 variant runs shown within 5 %, 0 beyond, 4 unresolved; the issue's "
+      "bar (two materials, three slips, depth, length and window) is not met yet." in text, "summary: convergence")
 # With that scatter between beds (4.95 N of net traction, held at every slip), the 1311 -> 1706
 # fall of net traction (-2 N of 30 N, one bed each) is no longer told apart from it, while the
 # larger changes stay judged.
