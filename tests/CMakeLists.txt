@@ -71,6 +71,7 @@ add_test(NAME tools.study_cost COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME tools.validation_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_validation_report.py)
 add_test(NAME tools.window_halves COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_window_halves.py)
 add_test(NAME tools.run_in COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_run_in.py)
+add_test(NAME tools.track_sinkage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_track_sinkage.py)
 add_test(NAME tools.sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_test.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/sweep-test)

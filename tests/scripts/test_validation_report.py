@@ -101,6 +101,21 @@ text = open(out).read()
 check("| paper | `scenes/paper/rig.yaml` | 1311 | 0.2 | 1 | 70000 | 0.1000 | 1600000 | 44.40 | 0.50 | 22.20 | - |"
       in text, "rig cost row")
 
+# Sinkage against the track: two beds of one case, the paper's sinkage 10 and 12 mm (sd 1.41 mm), the
+# track's 11 and 11 mm (sd 0); dt4 on one bed only has no spread to give.
+with open(os.path.join(d, "track_sinkage.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(["variant", "material", "bed_seed", "slip", "bed_file", "surface_height_m", "track_height_m",
+                "track_offset_m", "sinkage_m", "track_sinkage_m"])
+    w.writerow(["base", "1311", "", "0.2", "a.h5", "0.26", "0.261", "0.001", "0.010", "0.011"])
+    w.writerow(["base", "1311", "2", "0.2", "b.h5", "0.26", "0.259", "-0.001", "0.012", "0.011"])
+    w.writerow(["dt4_s2", "1311", "", "0.2", "b.h5", "0.26", "0.259", "-0.001", "0.013", "0.012"])
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
+text = open(out).read()
+check("it is: 1311/1 +1.00, 1311/2 -1.00 mm (material, bed seed)." in text, "track offsets per bed")
+check("the paper's against the track's: base 1311 at slip 0.2 (2 beds): 1.41 -> 0.00 mm." in text,
+      "track sinkage's spread over beds")
+
 # Convergence table. Every mean has a 1 % standard error, so with no scatter between beds measured a
 # change has u = 1.41 %: 2 % off is shown within 5 % (2 + 2u <= 5), 10 % off beyond it.
 conv = os.path.join(d, "conv")
