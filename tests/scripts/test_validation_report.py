@@ -102,19 +102,25 @@ check("| paper | `scenes/paper/rig.yaml` | 1311 | 0.2 | 1 | 70000 | 0.1000 | 160
       in text, "rig cost row")
 
 # Sinkage against the track: two beds of one case, the paper's sinkage 10 and 12 mm (sd 1.41 mm), the
-# track's 11 and 11 mm (sd 0); dt4 on one bed only has no spread to give.
+# track's 11 and 11 mm (sd 0); dt4 on one bed only has no spread to give. 1301 on one bed, 11.1 mm
+# against the track: 0.9 % from 1311's 11 mm, with no uncertainty in these tables (no standard
+# errors, no scatter left), so within 10 %. The sweep's 1301 and 1311 at slip 0.3 have no track row
+# and are left out of that comparison.
 with open(os.path.join(d, "track_sinkage.csv"), "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(["variant", "material", "bed_seed", "slip", "bed_file", "surface_height_m", "track_height_m",
                 "track_offset_m", "sinkage_m", "track_sinkage_m"])
-    w.writerow(["base", "1311", "", "0.2", "a.h5", "0.26", "0.261", "0.001", "0.010", "0.011"])
-    w.writerow(["base", "1311", "2", "0.2", "b.h5", "0.26", "0.259", "-0.001", "0.012", "0.011"])
-    w.writerow(["dt4_s2", "1311", "", "0.2", "b.h5", "0.26", "0.259", "-0.001", "0.013", "0.012"])
+    w.writerow(["base", "1311", "", "0.1", "a.h5", "0.26", "0.261", "0.001", "0.010", "0.011"])
+    w.writerow(["base", "1311", "2", "0.1", "b.h5", "0.26", "0.259", "-0.001", "0.012", "0.011"])
+    w.writerow(["dt4_s2", "1311", "", "0.1", "b.h5", "0.26", "0.259", "-0.001", "0.013", "0.012"])
+    w.writerow(["base", "1301", "", "0.1", "c.h5", "0.26", "0.26", "0.0", "0.0111", "0.0111"])
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
 text = open(out).read()
-check("it is: 1311/1 +1.00, 1311/2 -1.00 mm (material, bed seed)." in text, "track offsets per bed")
-check("the paper's against the track's: base 1311 at slip 0.2 (2 beds): 1.41 -> 0.00 mm." in text,
+check("it is: 1301/1 +0.00, 1311/1 +1.00, 1311/2 -1.00 mm (material, bed seed)." in text, "track offsets per bed")
+check("the paper's against the track's: base 1311 at slip 0.1 (2 beds): 1.41 -> 0.00 mm." in text,
       "track sinkage's spread over beds")
+check("0.00 mm at slip 0.1): 1301 and 1311 within 10 %: **holds** (0.9 % apart, uncertainty 0.0 %, 1 slip)." in text,
+      "the findings' sinkage part on the track sinkage")
 
 # Convergence table. Every mean has a 1 % standard error, so with no scatter between beds measured a
 # change has u = 1.41 %: 2 % off is shown within 5 % (2 + 2u <= 5), 10 % off beyond it.
