@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """tools/track_sinkage on synthetic beds: a clump's two spheres where its orientation puts them, the
 upper envelope's mean against the area under one sphere's cap worked by hand, and the table: the
-strip's offset added to each case's sinkage, cases of variants with beds of their own left out, and
-the rows of cases whose bed file is gone kept."""
+strip's offset added to each case's sinkage, each variant's own bed, bin and window, and the rows of
+cases whose bed file is gone kept."""
 import csv
 import math
 import os
@@ -52,6 +52,17 @@ exact = (math.pi * r * r * zc + 2.0 / 3.0 * math.pi * r ** 3) / 0.06 ** 2
 check(abs(mean - exact) < 0.005 * exact, "one sphere's envelope: %.6g against %.6g m" % (mean, exact))
 ts.GRID = 0.005
 
+# Each variant's bed, bin and window: the longer bin's own bed over the same window, 'window' on that
+# bed over +-0.45 m, the deeper bin's bed of 8 layers, dt4 on the base bed of its seed.
+conv = study_tools.tool_module("convergence")
+geometry = {v: ts.variant_geometry(rig, conv, v, "1311", 2 if v == "dt4_s2" else 1)
+            for v in ["base", "longer", "window", "deeper", "dt4_s2"]}
+check(geometry["base"] == ("reduced_gemm1311_x0.6_l5_s1.h5", [-0.6, -0.24], [0.6, 0.24], (-0.25, 0.25)), "base geometry")
+check(geometry["longer"] == ("reduced_gemm1311_x0.9_l5_s1.h5", [-0.9, -0.24], [0.9, 0.24], (-0.25, 0.25)), "longer")
+check(geometry["window"] == ("reduced_gemm1311_x0.9_l5_s1.h5", [-0.9, -0.24], [0.9, 0.24], (-0.45, 0.45)), "window")
+check(geometry["deeper"][0] == "reduced_gemm1311_x0.6_l8_s1.h5", "deeper's own bed")
+check(geometry["dt4_s2"][0] == "reduced_gemm1311_x0.6_l5_s2.h5", "dt4 on seed 2's base bed")
+
 # A bed of flat clumps 2 cm apart at 0.2 m, those over the wheel's strip (|y| < 0.085 m, x in the
 # window -0.25 ... 0.25 m) 10 mm higher: the strip stands about 10 mm x (1 - its share of the bin,
 # 0.17) above the bin's mean.
@@ -69,7 +80,7 @@ with open(ledger, "w", newline="") as f:
     w.writerow(["variant", "material", "slip", "sinkage_m", "bed_seed"])
     w.writerow(["base", "1311", "0.2", "0.015", ""])
     w.writerow(["dt4", "1311", "0.2", "0.016", ""])      # the base bed of seed 1
-    w.writerow(["longer", "1311", "0.2", "0.017", ""])   # a bed of its own: left out
+    w.writerow(["longer", "1311", "0.2", "0.017", ""])   # a bed of its own, not here
     w.writerow(["base", "1311", "0.2", "0.014", "2"])    # seed 2's bed is not here
 table = os.path.join(d, "track.csv")
 with open(table, "w", newline="") as f:
