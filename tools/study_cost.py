@@ -64,9 +64,15 @@ class CostModel:
             self.rigs[key] = rig(self.grit, self.scene, sets)
         return self.rigs[key]
 
-    def hours(self, material, slip, sets):
+    def hours(self, material, slip, sets, reached=0.0):
+        """Core-hours of a case, or of its rest where it has already simulated `reached` seconds (a
+        started case resumes from its checkpoint); None where no case has calibrated a rate."""
         rate = self.rate.get(material, self.any)
         if rate is None:
             return None
         r = self.rig(list(sets))
-        return rate * work(r, simulated_time(r, slip)) / 3600
+        return rate * work(r, max(0.0, simulated_time(r, slip) - reached)) / 3600
+
+    def simulated(self, slip, sets):
+        """Simulated time of a whole case (s)."""
+        return simulated_time(self.rig(list(sets)), slip)

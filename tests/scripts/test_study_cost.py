@@ -9,6 +9,9 @@ import os
 import sys
 import tempfile
 
+import numpy as np
+
+import fake_result
 from fake_result import TOOLS, check
 
 sys.path.insert(0, TOOLS)
@@ -47,4 +50,17 @@ with tempfile.TemporaryDirectory() as out:
     deeper = m.hours("1311", 0.2, ["variables.layers=8", "variables.top=0.6"])
     check(abs(deeper / m.hours("1311", 0.2, []) - 8 / 5) < 1e-12, "more layers cost in proportion")
     check(abs(m.hours("1311", 0.2, ["variables.time_step=8.28e-5"]) - 250 / 3600) < 1e-12, "fewer steps cost less")
+    # A started case costs what is left of it: a quarter simulated, three quarters to go.
+    total = m.simulated(0.2, [])
+    check(abs(total - study_cost.simulated_time(base, 0.2)) < 1e-12, "a whole case's simulated time")
+    check(abs(m.hours("1311", 0.2, [], 0.25 * total) - 750 / 3600) < 1e-12, "a started case: the rest of it")
+    check(m.hours("1311", 0.2, [], 2 * total) == 0.0, "past its end: nothing left")
+    # tools/study reads how far a started case is from its result's last record.
+    study = tool_module("study")
+    case = os.path.join(out, "1311", "slip_+0.2000")
+    os.makedirs(case)
+    fake_result.write(os.path.join(case, "result.h5"), "running",
+                      {"wheel_x": np.linspace(-0.4, -0.1, 4), "time": np.array([0.0, 0.5, 1.0, 1.5])}, (-0.25, 0.25))
+    check(study.reached(case) == 1.5 and study.reached(os.path.join(out, "1311", "slip_+0.1000")) is None,
+          "a started case's simulated time; none where nothing started")
 print("study cost: OK")
