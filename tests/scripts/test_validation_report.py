@@ -121,6 +121,8 @@ check("the paper's against the track's: base 1311 at slip 0.1 (2 beds): 1.41 -> 
       "track sinkage's spread over beds")
 check("0.00 mm at slip 0.1): 1301 and 1311 within 10 %: **holds** (0.9 % apart, uncertainty 0.0 %, 1 slip)." in text,
       "the findings' sinkage part on the track sinkage")
+check("- The same findings' sinkage parts on the sinkage against the wheel's track: 1301 and 1311 within 10 %: "
+      "**holds**." in text, "the summary's line for them")
 
 # Convergence table. Every mean has a 1 % standard error, so with no scatter between beds measured a
 # change has u = 1.41 %: 2 % off is shown within 5 % (2 + 2u <= 5), 10 % off beyond it.
