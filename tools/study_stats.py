@@ -23,10 +23,10 @@ class BedScatter:
     mean over bed seeds, in the quantity's units (N or m), measured at the slips some case was
     repeated at and carried to any slip.
 
-    It is taken in the quantity's units, not in proportion to the mean: the windows' own standard
-    errors stay at 5 to 11 N of net traction and 0.3 to 0.8 mm of sinkage from slip -0.059 to 0.548
-    while the means run from -150 to 220 N and 9 to 25 mm, so a proportional floor would vanish where
-    net traction crosses zero (docs/notes.md, thirteenth session). At a slip repeated on several
+    It is taken in the quantity's units, not in proportion to the mean: over three beds, net traction
+    scattered by 22.6 N at slip 0 (mean -47 N), 19.5 N at 0.2 and 4.5 N at 0.548 (1311, 1706), where
+    a floor in proportion to the mean, measured at 0.2, gave 3.9 N at slip 0 and vanished where net
+    traction crosses zero (docs/notes.md, thirteenth session). At a slip repeated on several
     materials the largest stands for all of them: three seeds give a standard deviation known only to
     within about a factor of two. Between repeated slips it is interpolated linearly in slip, and
     beyond them held at the nearest one's."""
