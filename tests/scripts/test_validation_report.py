@@ -139,9 +139,21 @@ def fake_variant(variant, scale):
                     1.0, 2.0, 0.0002])
 
 
+# The track sinkage of the base run and dt2 (1311, slip 0.2): dt2 1 % deeper against its track. With
+# the windows' 0.2 mm standard errors and no track scatter measured, u = 1.41 %: within 5 %.
+track_table = os.path.join(d, "conv_track.csv")
+with open(track_table, "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(["variant", "material", "bed_seed", "slip", "bed_file", "surface_height_m", "track_height_m",
+                "track_offset_m", "sinkage_m", "track_sinkage_m"])
+    w.writerow(["base", "1311", "", "0.2", "a.h5", "0.26", "0.26", "0", "0.02", "0.020"])
+    w.writerow(["dt2", "1311", "", "0.2", "a.h5", "0.26", "0.26", "0", "0.0204", "0.0202"])
+
+
 def convergence_rows():
     subprocess.check_call([sys.executable, os.path.join(tools, "convergence"), "--report-only", "-o", conv,
-                           "--table", os.path.join(d, "convergence")], stdout=subprocess.DEVNULL)
+                           "--table", os.path.join(d, "convergence"), "--track", track_table],
+                          stdout=subprocess.DEVNULL)
     return {r["variant"]: r for r in csv.DictReader(open(os.path.join(d, "convergence.csv")))}
 
 
@@ -158,6 +170,10 @@ rows = convergence_rows()
 check(abs(float(rows["dt2"]["net_traction_N_change_u"]) - 2 ** 0.5 / 100) < 1e-4, "window-only uncertainty")
 check(rows["dt2"]["within_5pct"] == "yes" and rows["dt4"]["within_5pct"] == "no", "5 % flags")
 check(rows["base"]["within_5pct"] == "", "base is not judged")
+check(rows["dt2"]["sinkage_track_change"] == "0.0100" and rows["dt2"]["sinkage_track_change_u"] == "0.0141"
+      and rows["dt2"]["sinkage_track_within_5pct"] == "yes", "dt2's sinkage against the track")
+check(rows["dt4"]["sinkage_track_change"] == "" and rows["base"]["sinkage_track_change"] == "",
+      "no track row, no track change; base is not a change")
 # A repeat on seed 2 measures the scatter between beds (sd 7 / sqrt 2 N of net traction at 100 and 93
 # N). From then on every mean carries it, in newtons, on its own bed (deeper) or on the base run's
 # (dt2): two runs on one bed are nearly independent samples, so dt2's 2 % is no longer shown within
