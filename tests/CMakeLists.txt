@@ -28,6 +28,7 @@ add_executable(grit_tests
   unit/scene/TestSceneRoundTrip.cpp
   unit/scene/TestBedFactory.cpp
   unit/scene/TestSceneWheel.cpp
+  unit/scene/TestTrack.cpp
   unit/app/TestResume.cpp
   unit/plugins/TestContactGolden.cpp
 )

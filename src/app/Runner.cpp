@@ -245,8 +245,16 @@ RunOutcome RunScene(const RunOptions& opt)
     }
     result->Snapshot(sim.StepCount(), sim.Time(), sim.Soil().Particles(), Placed(sim));
     std::string window;
-    const std::vector<SummaryEntry> summary = Summarize(scene, out.table, window);
-    result->Summary(window, summary);
+    const TrackSurface* track = sim.Track() ? &*sim.Track() : nullptr;
+    const std::vector<SummaryEntry> summary = Summarize(scene, out.table, window, track);
+    std::vector<std::pair<std::string, Real>> trackAttributes;
+    if (track)
+        trackAttributes = {
+            {"track_offset_m", track->Offset()},        {"track_strip_height_m", track->stripHeight},
+            {"track_bin_height_m", track->binHeight},   {"track_strip_x_lo_m", track->stripLo.x()},
+            {"track_strip_x_hi_m", track->stripHi.x()}, {"track_strip_y_lo_m", track->stripLo.y()},
+            {"track_strip_y_hi_m", track->stripHi.y()}};
+    result->Summary(window, summary, trackAttributes);
     out.expectations = Evaluate(scene, out.table);
     bool pass = true;
     for (const auto& e : out.expectations)

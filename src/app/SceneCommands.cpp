@@ -6,6 +6,8 @@
 #include "io/BedFile.h"
 #include "io/H5.h"
 #include "scene/BedFactory.h"
+#include "scene/SceneBuild.h"
+#include "scene/Track.h"
 
 #include <cstdio>
 #include <cstring>
@@ -35,6 +37,12 @@ const char* kCheckHelp =
     "usage: grit check SCENE [--set k=v]...\n"
     "  Reads and checks a scene (includes, overrides, every key, plugins, mesh files) without\n"
     "  running it, and prints the resolved scene. Exit 0 when valid, 3 with the first problem.";
+const char* kTrackHelp =
+    "usage: grit track SCENE [--set k=v]...\n"
+    "  The wheel's track on the scene's saved bed (bed.file must exist; grit bed builds it): the\n"
+    "  strip the wheel runs over (its width, the summary window), the mean height of the spheres'\n"
+    "  upper envelope over it and over the bin, and their difference, the offset a run adds to its\n"
+    "  sinkage's mean as the summary's track_sinkage. Prints YAML, in m. Exit codes as grit run.";
 const char* kInfoHelp =
     "usage: grit info FILE.h5\n"
     "  What a result (or bed, or checkpoint) file holds: attributes, timeseries columns and\n"
@@ -216,6 +224,37 @@ int CheckMain(int argc, char** argv)
                    });
 }
 
+int TrackMain(int argc, char** argv)
+{
+    return Command(argc, argv, "track", kTrackHelp, true, "expected one scene file",
+                   [&](const Args& a)
+                   {
+                       const std::string file = a.positional[0];
+                       const Scene s = LoadScene(file, a.overrides);
+                       Require(s.bed.has_value() && s.wheel.has_value(), file,
+                               ": the track needs a scene with a 'bed' and a 'wheel' section");
+                       Require(std::filesystem::exists(s.bed->file), file, ": bed.file '", s.bed->file,
+                               "' does not exist (build it with grit bed ", file, ")");
+                       const SavedBed bed = LoadBed(s.bed->file);
+                       RequireSameBed(s, bed, "rebuild it with grit bed --force");
+                       // The particles as a run places them, without its walls, rig or steps.
+                       GranularWorld w(MakeWorldSettings(s));
+                       ConfigureSoil(s, w);
+                       AddSceneParticles(s, w);
+                       PlaceBed(s, bed, w);
+                       const TrackSurface t = MeasureTrack(s, w.Particles());
+                       std::printf("bed_file: %s\n"
+                                   "strip: {lo: [%.9g, %.9g], hi: [%.9g, %.9g]}\n"
+                                   "bin: {lo: [%.9g, %.9g], hi: [%.9g, %.9g]}\n"
+                                   "strip_height_m: %.9g\nbin_height_m: %.9g\ntrack_offset_m: %.9g\n"
+                                   "bed_surface_height_m: %.9g\n",
+                                   s.bed->file.c_str(), t.stripLo.x(), t.stripLo.y(), t.stripHi.x(),
+                                   t.stripHi.y(), t.binLo.x(), t.binLo.y(), t.binHi.x(), t.binHi.y(),
+                                   t.stripHeight, t.binHeight, t.Offset(), bed.surface);
+                       return kExitOk;
+                   });
+}
+
 namespace
 {
 herr_t PrintAttr(hid_t loc, const char* name, const H5A_info_t*, void*)
@@ -276,6 +315,12 @@ int InfoMain(int argc, char** argv)
                        {
                            h5::Handle g = h5::OpenGroup(root, "summary");
                            std::printf("summary over %s:\n", h5::GetAttrString(g.Id(), "window").c_str());
+                           hsize_t at = 0;
+                           H5Aiterate2(
+                               g.Id(), H5_INDEX_NAME, H5_ITER_INC, &at,
+                               [](hid_t loc, const char* name, const H5A_info_t* i, void* d)
+                               { return std::strcmp(name, "window") ? PrintAttr(loc, name, i, d) : 0; },
+                               nullptr);
                            H5G_info_t gi;
                            H5Gget_info(g.Id(), &gi);
                            for (hsize_t k = 0; k < gi.nlinks; ++k)

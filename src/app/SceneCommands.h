@@ -18,6 +18,7 @@ int RunMain(int argc, char** argv);
 int BedMain(int argc, char** argv);
 int CheckMain(int argc, char** argv);
 int InfoMain(int argc, char** argv);
+int TrackMain(int argc, char** argv);
 int TestMain(int argc, char** argv);
 
 } // namespace grit

@@ -1,4 +1,4 @@
-// The grit command: scene-driven runs (run, bed, check, info, test) and two built-in demos
+// The grit command: scene-driven runs (run, bed, check, info, track, test) and two built-in demos
 // (settle, wheel).
 #include "SceneCommands.h"
 #include "SettleCommand.h"
@@ -19,6 +19,7 @@ void Usage()
               "  bed SCENE     build and save the scene's settled bed\n"
               "  check SCENE   validate a scene without running it\n"
               "  info FILE.h5  what a result, bed or checkpoint file holds\n"
+              "  track SCENE   how high the wheel's track stands on the scene's saved bed\n"
               "  test SCENE... run scenes and check their expect blocks\n"
               "  settle        demo: a settling bed of GEMM clumps\n"
               "  wheel         demo: the paper's wheel on a small bed, without a scene file\n"
@@ -41,6 +42,7 @@ int main(int argc, char** argv)
         if (!std::strcmp(c, "bed")) return BedMain(argc, argv);
         if (!std::strcmp(c, "check")) return CheckMain(argc, argv);
         if (!std::strcmp(c, "info")) return InfoMain(argc, argv);
+        if (!std::strcmp(c, "track")) return TrackMain(argc, argv);
         if (!std::strcmp(c, "test")) return TestMain(argc, argv);
         if (!std::strcmp(c, "settle")) return SettleMain(argc, argv);
         if (!std::strcmp(c, "wheel")) return WheelMain(argc, argv);

@@ -211,12 +211,15 @@ void ResultFile::Snapshot(std::uint64_t step, Real time, const ParticleStore& p,
     Flush();
 }
 
-void ResultFile::Summary(const std::string& window, const std::vector<SummaryEntry>& entries)
+void ResultFile::Summary(const std::string& window, const std::vector<SummaryEntry>& entries,
+                         const std::vector<std::pair<std::string, Real>>& attributes)
 {
     const hid_t root = mFile->Id();
     if (h5::Exists(root, "summary")) h5::Delete(root, "summary");
     h5::Handle g = h5::Group(root, "summary");
     h5::SetAttr(g.Id(), "window", window);
+    for (const auto& [name, value] : attributes)
+        h5::SetAttr(g.Id(), name, value);
     for (const auto& e : entries)
     {
         h5::Handle q = h5::Group(g.Id(), e.quantity);

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace grit
@@ -62,8 +63,10 @@ public:
     /// Writes /snapshots/<n> for the particles and meshes at `step`/`time` (s); rewrites the XDMF.
     void Snapshot(std::uint64_t step, Real time, const ParticleStore& p,
                   const std::vector<PlacedMesh>& meshes);
-    /// Writes /summary (replacing an earlier one): window description and entries.
-    void Summary(const std::string& window, const std::vector<SummaryEntry>& entries);
+    /// Writes /summary (replacing an earlier one): window description, entries, and `attributes`
+    /// (name, value in SI units) on the group.
+    void Summary(const std::string& window, const std::vector<SummaryEntry>& entries,
+                 const std::vector<std::pair<std::string, Real>>& attributes = {});
     /// Sets a root attribute (e.g. wall time, status).
     void SetAttribute(const std::string& name, const std::string& value);
     void SetAttribute(const std::string& name, Real value);

@@ -86,12 +86,26 @@ std::vector<std::unique_ptr<Wall>> BinWalls(const BedSpec& b, MaterialId mat)
 SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled, const std::string& file);
 } // namespace
 
+namespace
+{
+// Columns about 2 cm wide of the bed's surface measure, along x and y.
+int SurfaceColumns(Real extent)
+{
+    return std::max(1, int(extent / 0.02));
+}
+} // namespace
+
+Vec3 BedSurfaceMargin(const BedSpec& b)
+{
+    const Vec3 ext = b.hi - b.lo;
+    return Vec3(ext.x() / SurfaceColumns(ext.x()), ext.y() / SurfaceColumns(ext.y()), 0);
+}
+
 SurfaceStats BedSurface(const BedSpec& b, const ParticleStore& p)
 {
-    // Columns about 2 cm wide, keeping clear of the side walls by one column.
-    const Vec3 ext = b.hi - b.lo;
-    const int nx = std::max(1, int(ext.x() / 0.02)), ny = std::max(1, int(ext.y() / 0.02));
-    const Vec3 margin(ext.x() / nx, ext.y() / ny, 0);
+    // Keeping clear of the side walls by one column.
+    const Vec3 ext = b.hi - b.lo, margin = BedSurfaceMargin(b);
+    const int nx = SurfaceColumns(ext.x()), ny = SurfaceColumns(ext.y());
     return MeasureSurface(p, b.lo + margin, b.hi - margin, std::max(1, nx - 2), std::max(1, ny - 2));
 }
 

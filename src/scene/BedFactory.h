@@ -28,6 +28,10 @@ void RequireSameBed(const Scene& s, const SavedBed& bed, const std::string& reme
 /// Adds the bed's clumps to `w` (materials and templates configured from the same scene).
 void PlaceBed(const Scene& s, const SavedBed& bed, GranularWorld& w);
 
+/// How far (m, in x and y) the bed's surface measure keeps clear of the bin's walls: one of its
+/// columns, about 2 cm.
+Vec3 BedSurfaceMargin(const BedSpec& bed);
+
 /// Surface of the particles over the bin of `bed` on columns about 2 cm wide, clear of the walls by
 /// one column: mean height (m), flatness (m rms) and slopes (m/m).
 SurfaceStats BedSurface(const BedSpec& bed, const ParticleStore& p);

@@ -51,7 +51,8 @@ std::string WindowText(const std::string& by, Real lo, Real hi)
 }
 } // namespace
 
-std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string& window)
+std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string& window,
+                                    const TrackSurface* track)
 {
     const OutputSpec& o = s.output;
     window = WindowText(o.windowBy, o.windowLo, o.windowHi);
@@ -67,6 +68,14 @@ std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string&
         e.samples = rows.size();
         MeanStd(t, t.Column(q), rows, e.mean, e.std);
         out.push_back(e);
+        // The offset is one number for the whole run, so it shifts the mean and leaves the
+        // deviation over the window as it is.
+        if (q == "sinkage" && track)
+        {
+            e.quantity = "track_sinkage";
+            e.mean += track->Offset();
+            out.push_back(e);
+        }
     }
     return out;
 }

@@ -3,6 +3,7 @@
 
 #include "io/ResultFile.h"
 #include "scene/Scene.h"
+#include "scene/Track.h"
 
 #include <string>
 #include <vector>
@@ -21,8 +22,10 @@ struct Table
 
 /// Means and standard deviations over the scene's summary window: the wheel measurements (net and
 /// gross traction, vertical force, sinkage, slip) when there is a wheel, else kinetic energy and
-/// contact count. `window` receives a description of the window.
-std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string& window);
+/// contact count. `window` receives a description of the window. With the wheel's `track`, also
+/// `track_sinkage` (m): the sinkage's mean plus the track's offset, with the sinkage's deviation.
+std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string& window,
+                                    const TrackSurface* track = nullptr);
 
 struct ExpectResult
 {

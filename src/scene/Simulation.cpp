@@ -53,6 +53,9 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
                                     mSoil->Materials().Find(mScene.bed->wallMaterial), false))
             mBinWalls.push_back(mSoil->AddWall(std::move(w)));
         mSurface = mBed->surface;
+        // Measured on the bed as saved, so a resumed run, whose particles come from its checkpoint
+        // later, reports the same track as the run it continues.
+        if (mScene.wheel) mTrack = MeasureTrack(mScene, mSoil->Particles());
     }
     // A scene of rigid bodies alone has no Rayleigh step (and must give time_step).
     mRayleigh = mSoil->Particles().SphereCount() > 0 ? mSoil->RayleighTimeStep() : 0.0;

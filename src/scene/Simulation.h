@@ -10,9 +10,11 @@
 #include "io/ResultFile.h"
 #include "rigid/RigidWorld.h"
 #include "scene/Scene.h"
+#include "scene/Track.h"
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,9 @@ public:
     /// Surface height of the bed (m), 0 without one.
     Real BedSurfaceHeight() const { return mSurface; }
     const SavedBed* Bed() const { return mBed.get(); }
+    /// The wheel's track on the bed as placed (before any step or resume), when the scene has a
+    /// wheel and a bed; empty otherwise.
+    const std::optional<TrackSurface>& Track() const { return mTrack; }
     /// Rigid meshes drawn with the particles, placed where they are now.
     std::vector<PlacedMesh> Meshes() const;
     /// State of the rig or of the body coupling and joint drivers, for checkpoints.
@@ -76,6 +81,7 @@ private:
     std::vector<std::unique_ptr<JointDriver>> mJointDrivers; // per joint (null: undriven)
     std::vector<BodyHandle> mJointA, mJointB;
     Real mSurface = 0, mRayleigh = 0;
+    std::optional<TrackSurface> mTrack;
 };
 
 } // namespace grit

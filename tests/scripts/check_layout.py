@@ -74,6 +74,24 @@ def main():
         for q in (["net_traction", "gross_traction", "sinkage", "slip"] if wheel else ["kinetic_energy"]):
             if q not in summary or "mean" not in summary[q].attrs or "std" not in summary[q].attrs:
                 fail("summary/%s with mean and std missing" % q)
+        if wheel:
+            # The sinkage against the wheel's track: the sinkage's mean shifted by the track's offset,
+            # strip minus bin, measured once on the bed (docs/scenes.md).
+            a = summary.attrs
+            for k in ["track_offset_m", "track_strip_height_m", "track_bin_height_m", "track_strip_x_lo_m",
+                      "track_strip_x_hi_m", "track_strip_y_lo_m", "track_strip_y_hi_m"]:
+                if k not in a:
+                    fail("summary attribute %s missing" % k)
+            if "track_sinkage" not in summary:
+                fail("summary/track_sinkage missing")
+            t, sk = summary["track_sinkage"].attrs, summary["sinkage"].attrs
+            if abs(a["track_offset_m"] - (a["track_strip_height_m"] - a["track_bin_height_m"])) > 1e-12:
+                fail("track_offset_m is not strip minus bin")
+            if abs(t["mean"] - (sk["mean"] + a["track_offset_m"])) > 1e-12 or t["std"] != sk["std"]:
+                fail("summary/track_sinkage is not the sinkage shifted by the track's offset")
+            if not (a["track_strip_x_hi_m"] > a["track_strip_x_lo_m"] and a["track_strip_y_hi_m"] > a["track_strip_y_lo_m"]
+                    and abs(a["track_offset_m"]) < 0.01):
+                fail("the track's strip or offset is implausible")
     xmf = os.path.splitext(path)[0] + ".xmf"
     root = ET.parse(xmf).getroot()
     items = [d.text for d in root.iter("DataItem")]

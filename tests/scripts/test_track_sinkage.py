@@ -1,103 +1,100 @@
 #!/usr/bin/python3
-"""tools/track_sinkage on synthetic beds: a clump's two spheres where its orientation puts them, the
-upper envelope's mean against the area under one sphere's cap worked by hand, and the table: the
-strip's offset added to each case's sinkage, each variant's own bed, bin and window, and the rows of
-cases whose bed file is gone kept."""
+"""tools/track_sinkage with a stand-in for grit: the --set values it gives each case (the variant's
+overrides, the material's bed step, the bed seed, a derived variant's window on the bed of the runs
+it re-averages), the table it writes from `grit track`'s answers (the offset added to each case's
+sinkage), and the rows of cases whose bed file is gone, which it keeps. The measure itself is grit's
+and is tested with grit (tests/unit/scene/TestTrack.cpp, tests/unit/granular/TestBedFill.cpp)."""
 import csv
-import math
+import json
 import os
 import subprocess
 import sys
 import tempfile
 
-import h5py
-import numpy as np
-
 import fake_result
 from fake_result import check
 
-sys.path.insert(0, fake_result.TOOLS)
-import study_tools  # noqa: E402
-
-ts = study_tools.tool_module("track_sinkage")
-rig = ts.rig_settings()
 d = tempfile.mkdtemp(prefix="grit-track-")
-
-
-def write_bed(path, positions, orientations, scales):
-    with h5py.File(path, "w") as f:
-        g = f.create_group("bed")
-        g["position"] = np.asarray(positions, dtype=float)
-        g["orientation"] = np.asarray(orientations, dtype=float)
-        g["scale"] = np.asarray(scales, dtype=float)
-        g.attrs["surface_height_m"] = 0.0
-
-
-# One clump turned 90 degrees about z, (w, x, y, z) = (cos 45, 0, 0, sin 45): its chain lies along y,
-# the spheres (2 - 0.3747) 9.5 mm apart, scaled by 1.2.
-one = os.path.join(d, "one.h5")
-c, s = math.cos(math.pi / 4), math.sin(math.pi / 4)
-write_bed(one, [[0.1, 0.0, 0.2]], [[c, 0, 0, s]], [1.2])
-centres, radii = ts.spheres(one, rig)
-half = 0.5 * (2 - 0.3747) * 0.0095 * 1.2
-check(np.allclose(sorted(centres[:, 1]), [-half, half], atol=1e-12) and np.allclose(centres[:, 0], 0.1)
-      and np.allclose(centres[:, 2], 0.2) and np.allclose(radii, 0.0095 * 1.2), "sphere centres of a turned clump")
-
-# The envelope of one sphere (r, centre height zc) over a square of area A: pi r^2 zc + (2/3) pi r^3 of
-# volume under it, 0 elsewhere. On a fine grid the mean comes within 0.5 % of that over A.
-ts.GRID = 0.0004
-r, zc = 0.0095, 0.1
-mean = ts.mean_surface(np.array([[0.0, 0.0, zc]]), np.array([r]), (-0.03, -0.03), (0.03, 0.03))
-exact = (math.pi * r * r * zc + 2.0 / 3.0 * math.pi * r ** 3) / 0.06 ** 2
-check(abs(mean - exact) < 0.005 * exact, "one sphere's envelope: %.6g against %.6g m" % (mean, exact))
-ts.GRID = 0.005
-
-# Each variant's bed, bin and window: the longer bin's own bed over the same window, 'window' on that
-# bed over +-0.45 m, the deeper bin's bed of 8 layers, dt4 on the base bed of its seed.
-conv = study_tools.tool_module("convergence")
-geometry = {v: ts.variant_geometry(rig, conv, v, "1311", 2 if v == "dt4_s2" else 1)
-            for v in ["base", "longer", "window", "deeper", "dt4_s2"]}
-check(geometry["base"] == ("reduced_gemm1311_x0.6_l5_s1.h5", [-0.6, -0.24], [0.6, 0.24], (-0.25, 0.25)), "base geometry")
-check(geometry["longer"] == ("reduced_gemm1311_x0.9_l5_s1.h5", [-0.9, -0.24], [0.9, 0.24], (-0.25, 0.25)), "longer")
-check(geometry["window"] == ("reduced_gemm1311_x0.9_l5_s1.h5", [-0.9, -0.24], [0.9, 0.24], (-0.45, 0.45)), "window")
-check(geometry["deeper"][0] == "reduced_gemm1311_x0.6_l8_s1.h5", "deeper's own bed")
-check(geometry["dt4_s2"][0] == "reduced_gemm1311_x0.6_l5_s2.h5", "dt4 on seed 2's base bed")
-
-# A bed of flat clumps 2 cm apart at 0.2 m, those over the wheel's strip (|y| < 0.085 m, x in the
-# window -0.25 ... 0.25 m) 10 mm higher: the strip stands about 10 mm x (1 - its share of the bin,
-# 0.17) above the bin's mean.
 beds = os.path.join(d, "beds")
 os.makedirs(beds)
-pos = []
-for x in np.arange(-0.59, 0.59, 0.02):
-    for y in np.arange(-0.23, 0.23, 0.02):
-        raised = -0.25 <= x < 0.25 and abs(y) < 0.085
-        pos.append([x, y, 0.21 if raised else 0.2])
-write_bed(os.path.join(beds, "reduced_gemm1311_x0.6_l5_s1.h5"), pos, [[1, 0, 0, 0]] * len(pos), [1.0] * len(pos))
+log = os.path.join(d, "calls.jsonl")
+
+# The stand-in: `check` names the case's bed (absolute, in beds/) from its variables as the rig does;
+# `track` answers a strip height that tells the bed and the window apart, 0.26 m over the bin.
+fake = os.path.join(d, "grit")
+with open(fake, "w") as f:
+    f.write('''#!/usr/bin/python3
+import json, os, sys
+cmd, sets = sys.argv[1], [sys.argv[k + 1] for k in range(2, len(sys.argv) - 1) if sys.argv[k] == "--set"]
+v = {"hi_x": "0.6", "layers": "5", "bed_seed": "1", "window_hi": "0.25"}
+v.update(kv.split("=", 1) for kv in sets if kv.startswith("variables."))
+v = {k.replace("variables.", ""): x for k, x in v.items()}
+name = os.path.join(%r, "reduced_gemm%%s_x%%s_l%%s_s%%s.h5" %% (v["material"], v["hi_x"], v["layers"], v["bed_seed"]))
+with open(%r, "a") as f:
+    f.write(json.dumps({"cmd": cmd, "sets": sets}) + "\\n")
+if cmd == "check":
+    print("bed:\\n  file: %%s" %% name)
+else:
+    strip = 0.26 + 0.001 * int(v["bed_seed"]) + (0.0005 if v["window_hi"] == "0.45" else 0.0)
+    print("bed_file: %%s\\nstrip_height_m: %%.9g\\nbin_height_m: 0.26\\ntrack_offset_m: %%.9g" %% (name, strip, strip - 0.26))
+''' % (beds, log))
+os.chmod(fake, 0o755)
+for name in ["reduced_gemm1311_x0.6_l5_s1.h5", "reduced_gemm1311_x0.6_l5_s2.h5", "reduced_gemm1301_x0.6_l5_s1.h5",
+             "reduced_gemm1311_x0.9_l5_s1.h5"]:
+    open(os.path.join(beds, name), "w").close()
+
 ledger = os.path.join(d, "cases.csv")
 with open(ledger, "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(["variant", "material", "slip", "sinkage_m", "bed_seed"])
     w.writerow(["base", "1311", "0.2", "0.015", ""])
-    w.writerow(["dt4", "1311", "0.2", "0.016", ""])      # the base bed of seed 1
-    w.writerow(["longer", "1311", "0.2", "0.017", ""])   # a bed of its own, not here
-    w.writerow(["base", "1311", "0.2", "0.014", "2"])    # seed 2's bed is not here
+    w.writerow(["base", "1311", "0.2", "0.014", "2"])   # the base rig on seed 2's bed
+    w.writerow(["dt4_s2", "1311", "0.2", "0.016", ""])  # dt4 on seed 2's base bed
+    w.writerow(["base", "1301", "0.2", "0.02", ""])     # built at its own bed step
+    w.writerow(["window", "1311", "0.2", "0.017", ""])  # the longer bin's bed, a wider window
+    w.writerow(["deeper", "1311", "0.2", "0.018", ""])  # a bed of its own, not here
+    w.writerow(["base", "1311", "0.2", "0.019", "3"])   # seed 3's bed is not here
 table = os.path.join(d, "track.csv")
+header = ["variant", "material", "bed_seed", "slip", "bed_file", "surface_height_m", "track_height_m",
+          "track_offset_m", "sinkage_m", "track_sinkage_m"]
 with open(table, "w", newline="") as f:
     w = csv.writer(f)
-    w.writerow(ts.HEADER)
-    w.writerow(["base", "1311", "2", "0.2", "reduced_gemm1311_x0.6_l5_s2.h5", "0.26", "0.261", "0.001", "0.014", "0.015"])
+    w.writerow(header)
+    w.writerow(["base", "1311", "3", "0.2", "reduced_gemm1311_x0.6_l5_s3.h5", "0.26", "0.261", "0.001", "0.019", "0.02"])
     w.writerow(["base", "1311", "", "0.2", "stale", "0", "0", "0", "0", "0"])  # recomputed, not kept
 subprocess.check_call([sys.executable, os.path.join(fake_result.TOOLS, "track_sinkage"), "--ledger", ledger,
-                       "--beds", beds, "-o", table], stdout=subprocess.DEVNULL)
-rows = {(r["variant"], r["bed_seed"]): r for r in csv.DictReader(open(table))}
-check(set(rows) == {("base", ""), ("dt4", ""), ("base", "2")}, "cases read: %s" % sorted(rows))
-b = rows[("base", "")]
-offset = float(b["track_offset_m"])
-check(0.0075 < offset < 0.0090, "the raised strip's offset: %.5f m" % offset)
-check(abs(float(b["track_height_m"]) - float(b["surface_height_m"]) - offset) < 2e-6, "offset = track - bin")
-check(abs(float(b["track_sinkage_m"]) - (0.015 + offset)) < 1e-6 and b["bed_file"] == "reduced_gemm1311_x0.6_l5_s1.h5",
-      "track sinkage = sinkage + offset")
-check(abs(float(rows[("dt4", "")]["track_sinkage_m"]) - (0.016 + offset)) < 1e-6, "dt4 on the base bed")
-check(rows[("base", "2")]["track_sinkage_m"] == "0.015", "a case whose bed is gone keeps its row")
+                       "--grit", fake, "-o", table], stdout=subprocess.DEVNULL)
+
+rows = {(r["variant"], r["material"], r["bed_seed"]): r for r in csv.DictReader(open(table))}
+check(list(csv.reader(open(table)))[0] == header, "the table's header")
+check(set(rows) == {("base", "1311", ""), ("base", "1311", "2"), ("dt4_s2", "1311", ""), ("base", "1301", ""),
+                    ("window", "1311", ""), ("base", "1311", "3")}, "cases in the table: %s" % sorted(rows))
+
+
+def offset_and_sinkage(key):
+    r = rows[key]
+    return round(float(r["track_offset_m"]), 9), round(float(r["track_sinkage_m"]), 9), r["bed_file"]
+
+
+check(offset_and_sinkage(("base", "1311", "")) == (0.001, 0.016, "reduced_gemm1311_x0.6_l5_s1.h5"), "base, seed 1")
+check(offset_and_sinkage(("base", "1311", "2")) == (0.002, 0.016, "reduced_gemm1311_x0.6_l5_s2.h5"), "base, seed 2")
+check(offset_and_sinkage(("dt4_s2", "1311", "")) == (0.002, 0.018, "reduced_gemm1311_x0.6_l5_s2.h5"),
+      "dt4 on seed 2's base bed")
+check(offset_and_sinkage(("base", "1301", "")) == (0.001, 0.021, "reduced_gemm1301_x0.6_l5_s1.h5"), "1301")
+check(offset_and_sinkage(("window", "1311", "")) == (0.0015, 0.0185, "reduced_gemm1311_x0.9_l5_s1.h5"),
+      "'window': the longer bin's bed over +-0.45 m")
+check(rows[("base", "1311", "3")]["track_sinkage_m"] == "0.02", "a case whose bed is gone keeps its row")
+b = rows[("base", "1311", "")]
+check(abs(float(b["track_height_m"]) - float(b["surface_height_m"]) - float(b["track_offset_m"])) < 2e-6,
+      "offset = track - bin")
+
+calls = [json.loads(x) for x in open(log)]
+tracks = [c["sets"] for c in calls if c["cmd"] == "track"]
+check(all("variables.bed_step=0.1" in s for s in tracks if "variables.material=1301" in s)
+      and not any("variables.bed_step=0.1" in s for s in tracks if "variables.material=1311" in s),
+      "1301's bed is asked for at its own bed step")
+window = [s for s in tracks if "variables.window_hi=0.45" in s]
+check(len(window) == 1 and "variables.hi_x=0.9" in window[0] and "variables.window_lo=-0.45" in window[0],
+      "'window' asks for the longer bin over its own window: %s" % window)
+check(len(tracks) == 5, "one `grit track` per case's --set values, only where its bed is here: %d" % len(tracks))
 print("track sinkage: OK")

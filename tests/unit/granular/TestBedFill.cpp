@@ -181,3 +181,53 @@ TEST_CASE("A bed is tilted where a slope exceeds both 0.02 and three standard er
     CHECK_FALSE(Tilted(surface(0, 0.01, 0.029, 0.01)));          // 0.029 is under three errors of 0.01
     CHECK(Tilted(surface(0, 0.01, -0.031, 0.01)));               // 0.031 is over them
 }
+
+TEST_CASE("The upper envelope's mean is the sphere cap's volume over the window's area", "[granular][bed]")
+{
+    // A sphere of radius R centred on the window's base height: the envelope stands sqrt(R^2 - d^2)
+    // above it within the sphere's disc and 0 outside, so its mean over a 2a x 2a window tends to
+    // the hemisphere's volume (2/3) pi R^3 over 4 a^2 as the points come closer (the sum's error sits
+    // at the disc's edge, where the cap's slope is infinite).
+    auto s = SandScene(0.01);
+    const Real R = 0.01, a = 0.02, base = 0.05;
+    s.world->AddClump(s.sphere, Vec3(0, 0, base));
+    // A second sphere wholly below the first changes nothing: the envelope is the highest, not a sum.
+    s.world->AddClump(s.sphere, Vec3(0, 0, base - 0.002));
+    const Vec3 lo(-a, -a, base), hi(a, a, 1.0);
+    const Real exact = base + (2.0 / 3.0) * M_PI * R * R * R / (4 * a * a);
+    Real last = 1e300;
+    for (const auto& [h, tolerance] : {std::pair{R / 5, 1e-2}, {R / 10, 3e-3}, {R / 20, 1e-3}})
+    {
+        const Real m = UpperEnvelopeMean(s.world->Particles(), lo, hi, h);
+        const Real error = std::abs(m - base) / (exact - base) - 1;
+        INFO("spacing " << h << " m: mean " << m << " m");
+        CHECK(std::abs(error) < tolerance);
+        CHECK(std::abs(error) < last); // it converges
+        last = std::abs(error);
+    }
+    // Away from every sphere the envelope is the window's base height.
+    CHECK(UpperEnvelopeMean(s.world->Particles(), Vec3(0.05, 0.05, 0.01), Vec3(0.1, 0.1, 1), 0.005) ==
+          Approx(0.01).epsilon(1e-14));
+}
+
+TEST_CASE("The upper envelope of a regular layer does not depend on where its points fall", "[granular][bed]")
+{
+    // One layer of touching spheres on a square lattice of cells 2r wide: over whole cells the
+    // envelope's mean is r over each sphere's disc plus its cap, and the base 0 in the corners no
+    // sphere covers: (pi r^2 r + (2/3) pi r^3) / (2r)^2 = (5 pi / 12) r, wherever the points fall.
+    // Column tops would instead depend on how many sphere tops each column happens to catch.
+    const Real r = 0.005;
+    auto s = SandScene(r);
+    for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 20; ++j)
+            s.world->AddClump(s.sphere, Vec3(-0.1 + 2 * r * (i + 0.5), -0.1 + 2 * r * (j + 0.5), r));
+    const ParticleStore& p = s.world->Particles();
+    const Real exact = 5 * M_PI / 12 * r;
+    for (Real shift : {0.0, 0.0003, 0.0025}) // m: none, a little over half a point, a quarter cell
+    {
+        const Vec3 lo(-0.05 + shift, -0.05 + shift, 0), hi(0.05 + shift, 0.05 + shift, 1);
+        INFO("window shifted by " << shift << " m");
+        CHECK(UpperEnvelopeMean(p, lo, hi, r / 10) == Approx(exact).epsilon(6e-3));
+        CHECK(UpperEnvelopeMean(p, lo, hi, r / 20) == Approx(exact).epsilon(4e-3));
+    }
+}
