@@ -35,6 +35,10 @@ def main():
         ax.plot(x, data[key], lw=0.6)
         if key in summary:
             ax.axhline(summary[key], color="k", ls="--", lw=0.8, label="mean over %s: %.4g" % (window, summary[key]))
+            if key == "sinkage" and "track_sinkage" in summary:
+                # Against the surface of the strip the wheel runs over, not the bed's mean surface.
+                ax.axhline(summary["track_sinkage"], color="C3", ls=":", lw=0.8,
+                           label="against the wheel's track: %.4g" % summary["track_sinkage"])
             ax.legend(loc="best", fontsize=8)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
