@@ -19,16 +19,18 @@ TrackSurface MeasureTrack(const Scene& s, const ParticleStore& p)
     TrackSurface t;
     t.binLo = Vec3(b.lo.x() + margin.x(), b.lo.y() + margin.y(), b.lo.z());
     t.binHi = Vec3(b.hi.x() - margin.x(), b.hi.y() - margin.y(), b.hi.z());
-    // The strip is what the wheel rolls over while it is measured: the sinkage averaged over a wheel_x
-    // window is that of the wheel over those x. A time window says nothing of where the wheel is,
-    // so the whole bin's length stands in.
+    // The strip is what the wheel rolls over while it is measured, kept to the bin's measured part: the
+    // sinkage averaged over a wheel_x window is that of the wheel over those x. A time window says nothing of
+    // where the wheel is, so the whole bin's length stands in.
     const OutputSpec& o = s.output;
     const bool byX = o.windowBy == "wheel_x" && std::isfinite(o.windowLo) && std::isfinite(o.windowHi) &&
                      std::abs(o.windowLo) < 1e299 && std::abs(o.windowHi) < 1e299;
     const Real yc = 0.5 * (b.lo.y() + b.hi.y()), hw = 0.5 * s.wheel->width;
-    t.stripLo = Vec3(byX ? std::max(o.windowLo, t.binLo.x()) : t.binLo.x(), yc - hw, b.lo.z());
-    t.stripHi = Vec3(byX ? std::min(o.windowHi, t.binHi.x()) : t.binHi.x(), yc + hw, b.hi.z());
-    Require(t.stripHi.x() > t.stripLo.x(), s.file, ": output.window (wheel_x in [", o.windowLo, ", ",
+    t.stripLo =
+        Vec3(byX ? std::max(o.windowLo, t.binLo.x()) : t.binLo.x(), std::max(yc - hw, t.binLo.y()), b.lo.z());
+    t.stripHi =
+        Vec3(byX ? std::min(o.windowHi, t.binHi.x()) : t.binHi.x(), std::min(yc + hw, t.binHi.y()), b.hi.z());
+    Require(t.stripHi.x() > t.stripLo.x(), s.file, ": output.summary (wheel_x in [", o.windowLo, ", ",
             o.windowHi, "] m) lies outside the bin's x range [", t.binLo.x(), ", ", t.binHi.x(), "] m");
     t.stripHeight = UpperEnvelopeMean(p, t.stripLo, t.stripHi, kTrackGridSpacing);
     t.binHeight = UpperEnvelopeMean(p, t.binLo, t.binHi, kTrackGridSpacing);

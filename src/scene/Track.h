@@ -27,8 +27,8 @@ struct TrackSurface
 
 /// The track of the scene's wheel (the scene must have a wheel and a bed) on the particles `p` as
 /// placed from the bed. The strip spans the wheel's width about the bin's centre line in y and the
-/// summary window in x when that is a finite wheel_x window, else the bin's length less the margin.
-/// The bin keeps clear of the walls by the margin of the bed's surface measure (BedSurfaceMargin).
+/// summary window in x when that is a finite wheel_x window, else the bin's length, both kept to the
+/// bin less the margin of the bed's surface measure (BedSurfaceMargin), which keeps clear of walls.
 TrackSurface MeasureTrack(const Scene& s, const ParticleStore& p);
 
 } // namespace grit

@@ -79,7 +79,13 @@ TEST_CASE("The track's offset is how far the strip under the wheel stands above 
     {
         const TrackSurface t = MeasureTrack(RigScene("wheel_x", -1.0, 0.1), raised.world->Particles());
         CHECK(t.stripLo.x() == t.binLo.x());
+        Scene wide = RigScene("wheel_x", -0.1, 0.1);
+        wide.wheel->width = 1.0; // wider than the bin: the strip keeps to the bin's measured part
+        const TrackSurface w = MeasureTrack(wide, raised.world->Particles());
+        CHECK(w.stripLo.y() == w.binLo.y());
+        CHECK(w.stripHi.y() == w.binHi.y());
         CHECK_THROWS_WITH(MeasureTrack(RigScene("wheel_x", 0.5, 0.9), raised.world->Particles()),
-                          Catch::Contains("track.yaml") && Catch::Contains("outside the bin"));
+                          Catch::Contains("track.yaml") && Catch::Contains("output.summary") &&
+                              Catch::Contains("outside the bin"));
     }
 }
