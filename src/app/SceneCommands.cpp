@@ -42,7 +42,8 @@ const char* kTrackHelp =
     "  The wheel's track on the scene's saved bed (bed.file must exist; grit bed builds it): the\n"
     "  strip the wheel runs over (its width, the summary window), the mean height of the spheres'\n"
     "  upper envelope over it and over the bin, and their difference, the offset a run adds to its\n"
-    "  sinkage's mean as the summary's track_sinkage. Prints YAML, in m. Exit codes as grit run.";
+    "  sinkage's mean as the summary's track_sinkage. Prints YAML, in m (heights to 17 digits, the\n"
+    "  run's bits). Exit codes as grit run.";
 const char* kInfoHelp =
     "usage: grit info FILE.h5\n"
     "  What a result (or bed, or checkpoint) file holds: attributes, timeseries columns and\n"
@@ -246,8 +247,8 @@ int TrackMain(int argc, char** argv)
                        std::printf("bed_file: %s\n"
                                    "strip: {lo: [%.9g, %.9g], hi: [%.9g, %.9g]}\n"
                                    "bin: {lo: [%.9g, %.9g], hi: [%.9g, %.9g]}\n"
-                                   "strip_height_m: %.9g\nbin_height_m: %.9g\ntrack_offset_m: %.9g\n"
-                                   "bed_surface_height_m: %.9g\n",
+                                   "strip_height_m: %.17g\nbin_height_m: %.17g\ntrack_offset_m: %.17g\n"
+                                   "bed_surface_height_m: %.17g\n",
                                    s.bed->file.c_str(), t.stripLo.x(), t.stripLo.y(), t.stripHi.x(),
                                    t.stripHi.y(), t.binLo.x(), t.binLo.y(), t.binHi.x(), t.binHi.y(),
                                    t.stripHeight, t.binHeight, t.Offset(), bed.surface);

@@ -16,3 +16,19 @@ fi
   --set solver.end_time=0.02 --set output.snapshot_every=300 --set 'output.summary={time: [0.01, 0.02]}' --set 'expect=[]'
 /usr/bin/python3 "$src/tests/scripts/check_layout.py" "$work/wheel/result.h5" --wheel
 "$grit" info "$work/wheel/result.h5"
+# `grit track` measures the saved bed as the run did: the same offset, bit for bit. A bed that is not
+# there is an input error naming bed.file.
+track=$("$grit" track "$src/tests/scenes/wheel_rest.yaml" --set variables.bed_dir="$work/beds" \
+  --set 'output.summary={time: [0.01, 0.02]}')
+/usr/bin/python3 - "$work/wheel/result.h5" "$track" <<'PY'
+import sys, h5py, yaml
+t = yaml.safe_load(sys.argv[2])
+a = h5py.File(sys.argv[1], "r")["summary"].attrs
+if t["track_offset_m"] != a["track_offset_m"] or t["strip_height_m"] != a["track_strip_height_m"]:
+    sys.exit("grit track says %s, the run's summary %s" % (t, dict(a)))
+print("grit track agrees with the run: offset %.6g m" % t["track_offset_m"])
+PY
+set +e
+msg=$("$grit" track "$src/tests/scenes/wheel_rest.yaml" --set variables.bed_dir="$work/no-beds" 2>&1); rc=$?
+set -e
+[ $rc -eq 3 ] && [[ "$msg" == *"bed.file"*"does not exist"* ]] || { echo "grit track without its bed: rc $rc, '$msg'"; exit 1; }
