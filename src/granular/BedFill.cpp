@@ -179,6 +179,8 @@ Real UpperEnvelopeMean(const ParticleStore& p, const Vec3& lo, const Vec3& hi, R
         return n;
     };
     const int nx = count(lo.x(), hi.x()), ny = count(lo.y(), hi.y());
+    Require(nx > 0 && ny > 0, "upper envelope: the window (", hi.x() - lo.x(), " x ", hi.y() - lo.y(),
+            " m) holds no point ", spacing, " m apart");
     std::vector<Real> top(std::size_t(nx) * ny, lo.z());
     // The points of an axis within r of c: k from ceil((c - r - lo) / h - 1/2) to floor(...).
     auto span = [&](Real c, Real r, Real a, int n, int& k0, int& k1)
