@@ -22,6 +22,15 @@ for r in rows:
         assert int(r["samples"]) < 40 or not math.isnan(v), (q, r)
 print("sweep table: 4 cases")
 PY
+# Each case's sinkage against the wheel's track is grit's: the sinkage shifted by its result's offset.
+/usr/bin/python3 - "$work/out" <<'PY'
+import csv, os, sys, h5py
+for r in csv.DictReader(open(os.path.join(sys.argv[1], "summary.csv"))):
+    with h5py.File(os.path.join(sys.argv[1], r["material"], "slip_%+.4f" % float(r["slip"]), "result.h5"), "r") as f:
+        offset = f["summary"].attrs["track_offset_m"]
+    assert abs(float(r["track_sinkage_m"]) - (float(r["sinkage_m"]) + offset)) < 1e-12, (r, offset)
+print("track sinkage: the sinkage plus each result's track offset")
+PY
 # Each material's bed as `grit bed` reported it.
 [ "$(tail -n +2 "$work/out/beds.csv" | wc -l)" -eq 2 ]
 grep -q '^1311,,tiny_gemm1311_s1.h5,' "$work/out/beds.csv"
