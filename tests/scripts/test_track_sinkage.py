@@ -2,7 +2,8 @@
 """tools/track_sinkage with a stand-in for grit: the --set values it gives each case (the variant's
 overrides, the material's bed step, the bed seed, a derived variant's window on the bed of the runs
 it re-averages), the table it writes from `grit track`'s answers (the offset added to each case's
-sinkage), and the rows of cases whose bed file is gone, which it keeps. The measure itself is grit's
+sinkage), the rows of cases whose bed file is gone, which it keeps, and a run's own track sinkage
+that disagrees, which stops it. The measure itself is grit's
 and is tested with grit (tests/unit/scene/TestTrack.cpp, tests/unit/granular/TestBedFill.cpp)."""
 import csv
 import json
@@ -46,14 +47,14 @@ for name in ["reduced_gemm1311_x0.6_l5_s1.h5", "reduced_gemm1311_x0.6_l5_s2.h5",
 ledger = os.path.join(d, "cases.csv")
 with open(ledger, "w", newline="") as f:
     w = csv.writer(f)
-    w.writerow(["variant", "material", "slip", "sinkage_m", "bed_seed"])
-    w.writerow(["base", "1311", "0.2", "0.015", ""])
-    w.writerow(["base", "1311", "0.2", "0.014", "2"])   # the base rig on seed 2's bed
-    w.writerow(["dt4_s2", "1311", "0.2", "0.016", ""])  # dt4 on seed 2's base bed
-    w.writerow(["base", "1301", "0.2", "0.02", ""])     # built at its own bed step
-    w.writerow(["window", "1311", "0.2", "0.017", ""])  # the longer bin's bed, a wider window
-    w.writerow(["deeper", "1311", "0.2", "0.018", ""])  # a bed of its own, not here
-    w.writerow(["base", "1311", "0.2", "0.019", "3"])   # seed 3's bed is not here
+    w.writerow(["variant", "material", "slip", "sinkage_m", "bed_seed", "track_sinkage_m"])
+    w.writerow(["base", "1311", "0.2", "0.015", "", repr(0.015 + 0.001)])  # grit measured it too, and agrees
+    w.writerow(["base", "1311", "0.2", "0.014", "2", "nan"])  # the base rig on seed 2's bed, by an older grit
+    w.writerow(["dt4_s2", "1311", "0.2", "0.016", "", ""])  # dt4 on seed 2's base bed
+    w.writerow(["base", "1301", "0.2", "0.02", "", ""])     # built at its own bed step
+    w.writerow(["window", "1311", "0.2", "0.017", "", ""])  # the longer bin's bed, a wider window
+    w.writerow(["deeper", "1311", "0.2", "0.018", "", ""])  # a bed of its own, not here
+    w.writerow(["base", "1311", "0.2", "0.019", "3", ""])   # seed 3's bed is not here
 table = os.path.join(d, "track.csv")
 header = ["variant", "material", "bed_seed", "slip", "bed_file", "surface_height_m", "track_height_m",
           "track_offset_m", "sinkage_m", "track_sinkage_m"]
@@ -97,4 +98,14 @@ window = [s for s in tracks if "variables.window_hi=0.45" in s]
 check(len(window) == 1 and "variables.hi_x=0.9" in window[0] and "variables.window_lo=-0.45" in window[0],
       "'window' asks for the longer bin over its own window: %s" % window)
 check(len(tracks) == 5, "one `grit track` per case's --set values, only where its bed is here: %d" % len(tracks))
+# A run whose own track sinkage differs from the one asked for here was resolved otherwise than this
+# tool resolves it: an error naming the case, and the table is left as it was.
+rows_before = open(table).read()
+with open(ledger, "a", newline="") as f:
+    csv.writer(f).writerow(["base", "1311", "0.4", "0.02", "", "0.5"])
+p = subprocess.run([sys.executable, os.path.join(fake_result.TOOLS, "track_sinkage"), "--ledger", ledger,
+                    "--grit", fake, "-o", table], capture_output=True, text=True)
+check(p.returncode != 0 and "1311 at slip 0.4" in p.stderr and "0.5" in p.stderr,
+      "a run's own track sinkage that disagrees is an error: rc %d, %r" % (p.returncode, p.stderr))
+check(open(table).read() == rows_before, "the table is left as it was")
 print("track sinkage: OK")
