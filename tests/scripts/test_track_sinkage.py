@@ -3,8 +3,8 @@
 overrides, the material's bed step, the bed seed, a derived variant's window on the bed of the runs
 it re-averages), the table it writes from `grit track`'s answers (the offset added to each case's
 sinkage), the rows of cases whose bed file is gone, which it keeps, and a run's own track sinkage
-that disagrees, which stops it. The measure itself is grit's
-and is tested with grit (tests/unit/scene/TestTrack.cpp, tests/unit/granular/TestBedFill.cpp)."""
+that disagrees, which stops it. The measure itself is grit's and is tested with grit
+(tests/unit/scene/TestTrack.cpp, tests/unit/granular/TestBedFill.cpp)."""
 import csv
 import json
 import os
