@@ -1,5 +1,6 @@
 // The wheel's track: the strip a wheel runs over, read against the bin as a whole.
 #include "../granular/Helpers.h"
+#include "scene/Results.h"
 #include "scene/Track.h"
 
 #include <catch2/catch.hpp>
@@ -88,4 +89,39 @@ TEST_CASE("The track's offset is how far the strip under the wheel stands above 
                           Catch::Contains("track.yaml") && Catch::Contains("output.summary") &&
                               Catch::Contains("outside the bin"));
     }
+}
+
+TEST_CASE("A wheel run's summary gives the sinkage against the track beside the paper's", "[scene][track]")
+{
+    // Four records of a wheel run, three of them in the wheel_x window: the summary averages the
+    // sinkage over those, and the track sinkage is that mean moved by the track's offset, with the
+    // same spread (the offset is one number for the whole run).
+    Scene s = RigScene("wheel_x", -0.1, 0.1);
+    Table t;
+    t.columns = {"wheel_x", "net_traction", "gross_traction", "vertical_force",
+                 "sinkage", "slip",         "motor_torque"};
+    const Real x[] = {-0.2, -0.1, 0.0, 0.1}, sink[] = {0.05, 0.010, 0.012, 0.014};
+    for (int k = 0; k < 4; ++k)
+        t.rows.push_back({x[k], 0, 0, 980, sink[k], 0.2, 0});
+    TrackSurface track;
+    track.stripHeight = 0.262;
+    track.binHeight = 0.263;
+    std::string window;
+    const std::vector<SummaryEntry> with = Summarize(s, t, window, &track);
+    auto find = [](const std::vector<SummaryEntry>& e, const std::string& q) -> const SummaryEntry*
+    {
+        for (const auto& entry : e)
+            if (entry.quantity == q) return &entry;
+        return nullptr;
+    };
+    const SummaryEntry* paper = find(with, "sinkage");
+    const SummaryEntry* own = find(with, "track_sinkage");
+    REQUIRE(paper);
+    REQUIRE(own);
+    CHECK(paper->mean == Approx(0.012).epsilon(1e-12));
+    CHECK(paper->samples == 3);
+    CHECK(own->mean == Approx(0.012 - 0.001).epsilon(1e-12));
+    CHECK(own->std == paper->std);
+    CHECK(own->samples == paper->samples);
+    CHECK(find(Summarize(s, t, window), "track_sinkage") == nullptr); // no track measured, no entry
 }
