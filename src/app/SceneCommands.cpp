@@ -191,9 +191,8 @@ int BedMain(int argc, char** argv)
                        {
                            // An existing file is only this scene's bed if it was built from the same
                            // 'bed' section by this builder; another one is refused as by `grit run`.
-                           const SavedBed old = LoadBed(s.bed->file);
-                           RequireSameBed(s, old,
-                                          "delete it, point bed.file elsewhere, or rebuild it with --force");
+                           const SavedBed old = LoadSceneBed(
+                               s, "delete it, point bed.file elsewhere, or rebuild it with --force");
                            std::printf("bed %s exists: %s (use --force to rebuild)\n", s.bed->file.c_str(),
                                        DescribeBed(old).c_str());
                            return kExitOk;
@@ -236,14 +235,9 @@ int TrackMain(int argc, char** argv)
                                ": the track needs a scene with a 'bed' and a 'wheel' section");
                        Require(std::filesystem::exists(s.bed->file), file, ": bed.file '", s.bed->file,
                                "' does not exist (build it with grit bed ", file, ")");
-                       const SavedBed bed = LoadBed(s.bed->file);
-                       RequireSameBed(s, bed, "rebuild it with grit bed --force");
+                       const SavedBed bed = LoadSceneBed(s, "rebuild it with grit bed --force");
                        // The particles as a run places them, without its walls, rig or steps.
-                       GranularWorld w(MakeWorldSettings(s));
-                       ConfigureSoil(s, w);
-                       AddSceneParticles(s, w);
-                       PlaceBed(s, bed, w);
-                       const TrackSurface t = MeasureTrack(s, w.Particles());
+                       const TrackSurface t = MeasureTrack(s, MakeSoil(s, &bed)->Particles());
                        std::printf("bed_file: %s\n"
                                    "strip: {lo: [%.9g, %.9g], hi: [%.9g, %.9g]}\n"
                                    "bin: {lo: [%.9g, %.9g], hi: [%.9g, %.9g]}\n"

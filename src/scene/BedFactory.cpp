@@ -239,14 +239,18 @@ SavedBed ObtainBed(const Scene& s, const std::function<void(const std::string&)>
     Require(s.bed.has_value(), s.file, ": bed: the scene has no 'bed' section");
     const BedSpec& b = *s.bed;
     if (std::filesystem::exists(b.file))
-    {
-        SavedBed bed = LoadBed(b.file);
-        RequireSameBed(s, bed, "delete it (or point bed.file elsewhere) to build this one");
-        return bed;
-    }
+        return LoadSceneBed(s, "delete it (or point bed.file elsewhere) to build this one");
     SavedBed bed = BuildBed(s, progress);
     SaveBed(b.file, bed);
     if (progress) progress("bed saved to " + b.file + ": " + DescribeBed(bed));
+    return bed;
+}
+
+SavedBed LoadSceneBed(const Scene& s, const std::string& remedy)
+{
+    Require(s.bed.has_value(), s.file, ": bed: the scene has no 'bed' section");
+    SavedBed bed = LoadBed(s.bed->file);
+    RequireSameBed(s, bed, remedy);
     return bed;
 }
 
@@ -259,6 +263,15 @@ void PlaceBed(const Scene& s, const SavedBed& bed, GranularWorld& w)
         w.AddClump(bed.templateId[c], bed.position[c], bed.orientation[c], bed.scale[c], mat, bed.velocity[c],
                    bed.angularVelocity[c]);
     }
+}
+
+std::unique_ptr<GranularWorld> MakeSoil(const Scene& s, const SavedBed* bed)
+{
+    auto w = std::make_unique<GranularWorld>(MakeWorldSettings(s));
+    ConfigureSoil(s, *w);
+    AddSceneParticles(s, *w);
+    if (bed) PlaceBed(s, *bed, *w);
+    return w;
 }
 
 std::string DescribeBed(const SavedBed& b)

@@ -8,6 +8,8 @@
 #include "scene/Scene.h"
 
 #include <functional>
+#include <memory>
+#include <string>
 
 namespace grit
 {
@@ -25,8 +27,16 @@ SavedBed ObtainBed(const Scene& s, const std::function<void(const std::string&)>
 /// section or another version of the builder made.
 void RequireSameBed(const Scene& s, const SavedBed& bed, const std::string& remedy);
 
+/// The saved bed at bed.file (which must exist), refused by RequireSameBed with `remedy`.
+SavedBed LoadSceneBed(const Scene& s, const std::string& remedy);
+
 /// Adds the bed's clumps to `w` (materials and templates configured from the same scene).
 void PlaceBed(const Scene& s, const SavedBed& bed, GranularWorld& w);
+
+/// The soil a run starts from, before any wall: the scene's materials, templates and contact model
+/// (ConfigureSoil), its listed particles (clump i = particle i), then the clumps of `bed` when given.
+/// One function, so `grit run` and `grit track` see the same particles.
+std::unique_ptr<GranularWorld> MakeSoil(const Scene& s, const SavedBed* bed);
 
 /// How far (m, in x and y) the bed's surface measure keeps clear of the bin's walls: one of its
 /// columns, about 2 cm.

@@ -38,16 +38,14 @@ Real ClearAxleHeight(const ParticleStore& P, const Vec3& start, Real R, Real W)
 } // namespace
 
 Simulation::Simulation(const Scene& scene, const std::function<void(const std::string&)>& progress)
-    : mScene(scene), mSoil(std::make_unique<GranularWorld>(MakeWorldSettings(scene)))
+    : mScene(scene)
 {
-    ConfigureSoil(mScene, *mSoil);
+    if (mScene.bed) mBed = std::make_unique<SavedBed>(ObtainBed(mScene, progress));
+    // Listed particles come first, so particle i of the scene is clump i; the bed's follow.
+    mSoil = MakeSoil(mScene, mBed.get());
     mWallIds = AddSceneWalls(mScene, *mSoil);
-    // Listed particles come first, so particle i of the scene is clump i.
-    AddSceneParticles(mScene, *mSoil);
     if (mScene.bed)
     {
-        mBed = std::make_unique<SavedBed>(ObtainBed(mScene, progress));
-        PlaceBed(mScene, *mBed, *mSoil);
         for (auto& w : MakeBoxWalls(mScene.bed->lo,
                                     Vec3(mScene.bed->hi.x(), mScene.bed->hi.y(), mScene.bed->hi.z() + 10.0),
                                     mSoil->Materials().Find(mScene.bed->wallMaterial), false))
