@@ -4,6 +4,7 @@
 #include "core/Hash.h"
 #include "io/H5.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -75,6 +76,19 @@ SavedBed LoadBed(const std::string& path)
     Require(b.velocity.size() == n && b.angularVelocity.size() == n && b.orientation.size() == n &&
                 b.templateId.size() == n && b.scale.size() == n,
             "bed file '", path, "': datasets under /bed differ in length");
+    // A damaged or hand-edited file is refused here, naming its row, rather than deep in the world
+    // whose message could not say which file the clump came from.
+    for (std::size_t c = 0; c < n; ++c)
+    {
+        const char* bad = !b.position[c].allFinite()                       ? "position"
+                          : !b.velocity[c].allFinite()                     ? "velocity"
+                          : !b.angularVelocity[c].allFinite()              ? "angular_velocity"
+                          : !b.orientation[c].coeffs().allFinite()         ? "orientation"
+                          : !(std::isfinite(b.scale[c]) && b.scale[c] > 0) ? "scale"
+                                                                           : nullptr;
+        Require(bad == nullptr, "bed file '", path, "': /bed/", bad ? bad : "", " row ", c,
+                " is not finite (or, for scale, not positive)");
+    }
     b.section = h5::GetAttrString(g.Id(), "section");
     b.material = h5::GetAttrString(g.Id(), "material");
     b.surface = h5::GetAttrReal(g.Id(), "surface_height_m");

@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 using namespace grit;
 using namespace grit::test;
 
@@ -111,6 +113,16 @@ TEST_CASE("A saved bed is reused, and one built from another bed section is refu
     std::filesystem::copy_file(dir / "bed.h5", dir / "moved.h5");
     const Scene moved = LoadScene(BedScene(dir, 1, 1), {"bed.file=" + (dir / "moved.h5").string()});
     CHECK(ObtainBed(moved).position == built.position);
+    // A damaged file is refused on loading, naming the file, the dataset and the row.
+    SavedBed broken = built;
+    broken.velocity[1].y() = std::numeric_limits<Real>::quiet_NaN();
+    SaveBed((dir / "broken.h5").string(), broken);
+    CHECK_THROWS_WITH(LoadBed((dir / "broken.h5").string()),
+                      Catch::Contains("broken.h5") && Catch::Contains("/bed/velocity row 1"));
+    broken = built;
+    broken.scale[0] = 0;
+    SaveBed((dir / "broken.h5").string(), broken);
+    CHECK_THROWS_WITH(LoadBed((dir / "broken.h5").string()), Catch::Contains("/bed/scale row 0"));
 }
 
 TEST_CASE("A bed whose settling gains more energy than gravity gives is refused as unstable", "[scene][bed]")
