@@ -25,6 +25,25 @@ WorldSettings MakeWorldSettings(const Scene& s)
     return w;
 }
 
+namespace
+{
+// A plugin's own checks (a required key, a value's range) know its settings but not where they came
+// from: its message gains them here, unless PluginSettings' checks already put them first.
+template <typename F> auto WithContext(const std::string& context, F&& make) -> decltype(make())
+{
+    try
+    {
+        return make();
+    }
+    catch (const GritError& e)
+    {
+        const std::string what = e.what();
+        if (what.rfind(context, 0) == 0) throw;
+        Fail(context, ": ", what);
+    }
+}
+} // namespace
+
 std::unique_ptr<ContactModel> MakeContactModel(const Scene& s)
 {
     ContactModelRegistry registry = MakeBuiltinRegistry();
@@ -55,7 +74,8 @@ std::unique_ptr<ContactModel> MakeContactModel(const Scene& s)
         Fail(s.contactModelWhere, ": contact_model.name: unknown contact model '", name,
              "'; expected one of ", known);
     }
-    return registry.Create(name, PluginSettings(s.contactModelWhere + ": contact_model.settings", values));
+    const std::string where = s.contactModelWhere + ": contact_model.settings";
+    return WithContext(where, [&] { return registry.Create(name, PluginSettings(where, values)); });
 }
 
 TemplateId TemplateIndex(const Scene& s, const std::string& name)
@@ -136,8 +156,8 @@ void ValidatePlugins(const Scene& s)
                      "'; expected one of ", known);
             }
             std::map<std::string, std::string> values(j.driverSettings.begin(), j.driverSettings.end());
-            joints.Create(j.driver,
-                          PluginSettings(j.driverWhere + ": joint " + j.name + " driver settings", values));
+            const std::string where = j.driverWhere + ": joint '" + j.name + "' driver.settings";
+            WithContext(where, [&] { return joints.Create(j.driver, PluginSettings(where, values)); });
         }
     if (s.wheel)
     {
@@ -152,8 +172,8 @@ void ValidatePlugins(const Scene& s)
             Fail(s.wheel->driverWhere, ": wheel.driver.name: unknown driver '", s.wheel->driver,
                  "'; expected one of ", known);
         }
-        registry.Create(s.wheel->driver,
-                        PluginSettings(s.wheel->driverWhere + ": wheel.driver.settings", values));
+        const std::string where = s.wheel->driverWhere + ": wheel.driver.settings";
+        WithContext(where, [&] { return registry.Create(s.wheel->driver, PluginSettings(where, values)); });
     }
 }
 

@@ -1,5 +1,6 @@
 // The scene's wheel body: mass from a density and the mesh's volume, inertia from the mesh or given.
 #include "SceneFiles.h"
+#include "core/Error.h"
 #include "rigid/MeshImport.h"
 #include "rigid/MeshMass.h"
 #include "scene/Simulation.h"
@@ -56,4 +57,31 @@ TEST_CASE(
                       Catch::Contains("solver.rigid_origin"));
     CHECK_THROWS_WITH(LoadScene(scene, {beds, "solver.rigid_origin=[0, 1]"}),
                       Catch::Contains("solver.rigid_origin"));
+}
+
+TEST_CASE("A driver's own check of its settings names the scene file and the key path", "[scene]")
+{
+    const std::string scene = GRIT_SOURCE_DIR "/tests/data/tiny_rig.yaml";
+    // The driver's range check (slip below 1) and required key, as PluginSettings' own checks do.
+    CHECK_THROWS_WITH(LoadScene(scene, {"wheel.driver.settings.slip=1.5"}),
+                      Catch::Contains("tiny_rig.yaml:") && Catch::Contains(": wheel.driver.settings: ") &&
+                          Catch::Contains("'slip'"));
+    CHECK_THROWS_WITH(LoadScene(scene, {"wheel.driver.settings={slip: 0.2}"}),
+                      Catch::Contains("tiny_rig.yaml:") && Catch::Contains(": wheel.driver.settings: ") &&
+                          Catch::Contains("'omega'"));
+    // A message that already starts with where the settings came from is not given it twice.
+    const std::string twice = [&]
+    {
+        try
+        {
+            LoadScene(scene, {"wheel.driver.settings.spin=2"});
+        }
+        catch (const GritError& e)
+        {
+            return std::string(e.what());
+        }
+        return std::string();
+    }();
+    CHECK_THAT(twice, Catch::Contains("unknown key 'spin'"));
+    CHECK(twice.find("wheel.driver.settings") == twice.rfind("wheel.driver.settings"));
 }
