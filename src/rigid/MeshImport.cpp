@@ -108,6 +108,9 @@ TriangleMesh LoadMesh(const std::string& path, const MeshTransform& tf, Real wel
         for (unsigned v = 0; v < am->mNumVertices; ++v)
         {
             const aiVector3D& p = am->mVertices[v];
+            // A NaN vertex would pass the welding and make its triangles "degenerate" far from here.
+            Require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z), "mesh file '", path,
+                    "': a vertex is not finite (", p.x, ", ", p.y, ", ", p.z, ")");
             mesh.vertices.push_back(R * Vec3(p.x, p.y, p.z).cwiseProduct(tf.scale) + tf.translation);
         }
         for (unsigned f = 0; f < am->mNumFaces; ++f)

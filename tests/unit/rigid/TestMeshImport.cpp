@@ -112,7 +112,8 @@ TEST_CASE("Duplicate vertices weld within the tolerance; degenerate triangles ar
     CHECK(m.vertices.size() == 5);
 }
 
-TEST_CASE("Missing, empty, unreadable and triangle-free files give errors naming the file", "[mesh]")
+TEST_CASE("Missing, empty, unreadable, triangle-free and non-finite files give errors naming the file",
+          "[mesh]")
 {
     CHECK_THROWS_WITH(LoadMesh("/nonexistent/wheel.obj"),
                       Catch::Contains("/nonexistent/wheel.obj") && Catch::Contains("does not exist"));
@@ -122,6 +123,8 @@ TEST_CASE("Missing, empty, unreadable and triangle-free files give errors naming
                       Catch::Contains("junk.stl"));
     CHECK_THROWS_WITH(LoadMesh(Write("points.obj", "v 0 0 0\nv 1 0 0\n")), Catch::Contains("points.obj"));
     CHECK_THROWS_AS(LoadMesh(TempDir().string()), GritError);
+    CHECK_THROWS_WITH(LoadMesh(Write("nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n")),
+                      Catch::Contains("nan.obj") && Catch::Contains("not finite"));
 }
 
 TEST_CASE("The shipped wheel mesh is closed with the paper's radius to 0.1 mm", "[mesh]")
