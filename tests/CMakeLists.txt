@@ -29,6 +29,7 @@ add_executable(grit_tests
   unit/scene/TestBedFactory.cpp
   unit/scene/TestSceneWheel.cpp
   unit/scene/TestTrack.cpp
+  unit/io/TestH5File.cpp
   unit/app/TestResume.cpp
   unit/plugins/TestContactGolden.cpp
 )

@@ -15,8 +15,6 @@ namespace grit
 
 void SaveBed(const std::string& path, const SavedBed& b)
 {
-    const std::filesystem::path target(path);
-    if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
     // The temporary's name is the process's own: two runs that find the bed missing at once (a
     // study's parallel steps) both build it, identically, and each renames its own complete file.
     const std::string tmp = path + ".tmp" + std::to_string(::getpid());

@@ -2,6 +2,9 @@
 
 #include "core/Error.h"
 
+#include <filesystem>
+#include <system_error>
+
 namespace grit::h5
 {
 
@@ -99,7 +102,15 @@ File::File(const std::string& path, Mode mode) : mPath(path)
 {
     hid_t id = -1;
     if (mode == Mode::Create)
+    {
+        // The folder is made here, once for every file grit writes (results, beds, checkpoints), so
+        // a file in its way is an input error naming the path, not a raw filesystem exception.
+        const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+        std::error_code ec;
+        if (!folder.empty()) std::filesystem::create_directories(folder, ec);
+        Require(!ec, "cannot create the folder '", folder.string(), "' for '", path, "': ", ec.message());
         id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    }
     else
         id = H5Fopen(path.c_str(), mode == Mode::ReadOnly ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
     Require(id >= 0, "HDF5: cannot ", mode == Mode::Create ? "create" : "open", " file '", path, "'");

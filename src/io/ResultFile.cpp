@@ -44,8 +44,6 @@ std::string SnapshotName(std::size_t n)
 ResultFile::ResultFile(const std::string& path, const std::vector<std::string>& columns, const RunInfo& info)
     : mXdmfPath(XdmfPathFor(path)), mColumns(columns)
 {
-    const std::filesystem::path p(path);
-    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
     mFile = std::make_unique<h5::File>(path, h5::Mode::Create);
     const hid_t root = mFile->Id();
     h5::SetAttr(root, "scene_file", info.sceneFile);
