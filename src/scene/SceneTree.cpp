@@ -263,9 +263,15 @@ void ApplyOverride(SceneNode& root, const std::string& assignment)
         {
             if (n->kind != SceneNode::Kind::Map)
             {
-                *n = SceneNode();
-                n->kind = SceneNode::Kind::Map;
-                n->file = "--set " + path;
+                // The node becomes a map; where its key was written stays, so that an error about
+                // the key (an unknown one, say) still points at the file or at this --set.
+                SceneNode map;
+                map.kind = SceneNode::Kind::Map;
+                map.file = "--set " + path;
+                map.keyFile = n->keyFile;
+                map.keyLine = n->keyLine;
+                map.keyColumn = n->keyColumn;
+                *n = std::move(map);
             }
             SceneNode* next = n->Find(part);
             if (next == nullptr)

@@ -144,6 +144,13 @@ TEST_CASE("Scene errors name file, line, column, key path and the expected form"
         CHECK(msg.find("--set solver.end_tim") != std::string::npos);
         CHECK(msg.find("unknown key 'end_tim'") != std::string::npos);
     }
+    SECTION("an override that makes up a path of new maps is an unknown key at that --set")
+    {
+        const std::string msg = ErrorOf(kMinimalScene, {"nothing.here.at_all=1"});
+        INFO(msg);
+        CHECK(msg.rfind("--set nothing.here.at_all", 0) == 0);
+        CHECK(msg.find("unknown key 'nothing'") != std::string::npos);
+    }
 }
 
 TEST_CASE("Includes merge maps and --set overrides win", "[scene]")
