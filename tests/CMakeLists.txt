@@ -75,9 +75,11 @@ add_test(NAME tools.window_halves COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURC
 add_test(NAME tools.run_in COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_run_in.py)
 add_test(NAME tools.track_sinkage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_track_sinkage.py)
 # Mutated scene files: every one is accepted or refused as bad input naming a scene file, never a
-# crash; and a few mutations of two small scenes are run as well.
+# crash; the same given as --set overrides; and a few mutations of two small scenes are run as well.
 add_test(NAME tools.fuzz_scenes
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fuzz_scenes --grit $<TARGET_FILE:grit> --per-file 25)
+add_test(NAME tools.fuzz_scenes_set
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fuzz_scenes --grit $<TARGET_FILE:grit> --per-file 15 --seed 2 --via-set)
 add_test(NAME tools.fuzz_scenes_run
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fuzz_scenes --grit $<TARGET_FILE:grit> --per-file 30 --run
           ${CMAKE_CURRENT_SOURCE_DIR}/scenes/jkr_pull_off.yaml ${CMAKE_CURRENT_SOURCE_DIR}/scenes/chung_ooi_3_restitution.yaml)
