@@ -83,6 +83,13 @@ add_test(NAME tools.fuzz_scenes_set
 add_test(NAME tools.fuzz_scenes_run
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fuzz_scenes --grit $<TARGET_FILE:grit> --per-file 30 --run
           ${CMAKE_CURRENT_SOURCE_DIR}/scenes/jkr_pull_off.yaml ${CMAKE_CURRENT_SOURCE_DIR}/scenes/chung_ooi_3_restitution.yaml)
+# Damaged checkpoints and bed files: refused by name, never a crash or a resume that took NaN.
+add_test(NAME tools.fuzz_checkpoint
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fuzz_h5 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_rig.yaml
+          --grit $<TARGET_FILE:grit> --sample 24)
+add_test(NAME tools.fuzz_bed
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fuzz_h5 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_rig.yaml
+          --grit $<TARGET_FILE:grit> --bed --sample 10)
 add_test(NAME tools.sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_test.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/sweep-test)

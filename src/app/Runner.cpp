@@ -126,9 +126,17 @@ RunOutcome RunScene(const RunOptions& opt)
                                : "was made on bed " + cp.bed,
                 ", and bed.file now holds ", bed.empty() ? std::string("no bed") : "bed " + bed,
                 ": run the case again from the start, without --resume");
-        sim.Soil().RestoreCheckpoint(cp.world);
-        if (sim.Rigid()) sim.Rigid()->LoadState(cp.rigid);
-        sim.LoadCouplingState(cp.rig);
+        // The world, Bullet and the rig check what they are given but do not know the file.
+        try
+        {
+            sim.Soil().RestoreCheckpoint(cp.world);
+            if (sim.Rigid()) sim.Rigid()->LoadState(cp.rigid);
+            sim.LoadCouplingState(cp.rig);
+        }
+        catch (const GritError& e)
+        {
+            Fail("checkpoint '", opt.resume, "': ", e.what());
+        }
         out.resultPath = cp.resultPath;
         out.checkpointPath = opt.resume;
         priorWallKnown = cp.wallSeconds >= 0;

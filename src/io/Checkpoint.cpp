@@ -3,7 +3,11 @@
 #include "core/Error.h"
 #include "io/H5.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <type_traits>
+#include <utility>
 
 namespace grit
 {
@@ -54,20 +58,52 @@ void WriteContacts(hid_t loc, const std::string& name, const ContactList& c)
     h5::Write(g.Id(), "touching", c.touching.data(), {hsize_t(c.touching.size())});
 }
 
-ContactList ReadContacts(hid_t loc, const std::string& name)
+// A damaged or hand-edited checkpoint is refused on reading, by file, dataset and what was expected:
+// the world trusts the lengths it restores, and a wrong one would read past an array.
+void RequireLength(const std::string& path, const std::string& name, std::size_t got, std::size_t expected,
+                   const char* what)
+{
+    Require(got == expected, "checkpoint '", path, "': ", name, " holds ", got, " entries, expected ",
+            expected, " (", what, "); the file is damaged: run the case again without --resume");
+}
+
+template <typename V> void RequireFinite(const std::string& path, const std::string& name, const V& values)
+{
+    for (std::size_t k = 0; k < values.size(); ++k)
+    {
+        bool ok;
+        if constexpr (std::is_same_v<typename V::value_type, Quat>)
+            ok = values[k].coeffs().allFinite();
+        else if constexpr (std::is_same_v<typename V::value_type, Vec3>)
+            ok = values[k].allFinite();
+        else
+            ok = std::isfinite(values[k]);
+        Require(ok, "checkpoint '", path, "': ", name, " entry ", k,
+                " is not finite; the file is damaged: run the case again without --resume");
+    }
+}
+
+ContactList ReadContacts(hid_t loc, const std::string& name, const std::string& path)
 {
     h5::Handle g = h5::OpenGroup(loc, name);
+    const std::string at = "/granular/" + name + "/";
     ContactList c;
     c.historySize = int(h5::GetAttrInt(g.Id(), "history_size"));
     c.keepGeometry = h5::GetAttrInt(g.Id(), "keep_geometry") != 0;
+    Require(c.historySize >= 0, "checkpoint '", path, "': ", at, "history_size is negative");
     c.key = h5::ReadU64(g.Id(), "key");
+    const std::size_t n = c.key.size();
+    Require(std::is_sorted(c.key.begin(), c.key.end()), "checkpoint '", path, "': ", at,
+            "key is not sorted; the file is damaged: run the case again without --resume");
     c.history = h5::ReadReal(g.Id(), "history");
-    // A sphere-pair list keeps no results (the world recomputes them; those out of touch are zero).
+    RequireLength(path, at + "history", c.history.size(), n * c.historySize, "history_size per key");
+    RequireFinite(path, at + "history", c.history);
+    // A sphere-pair list keeps no results (the world recomputes them; those out of touch are zero),
+    // points, geometry or presence; a wall-contact list keeps one of each per key.
+    const std::size_t kept = c.keepGeometry ? n : 0;
     const std::vector<Real> r = c.keepGeometry ? h5::ReadReal(g.Id(), "result") : std::vector<Real>();
-    Require((!c.keepGeometry || r.size() == kResultReals * c.key.size()) &&
-                c.history.size() == c.key.size() * c.historySize,
-            "checkpoint: contact list '", name, "' is inconsistent");
-    c.result.resize(r.size() / kResultReals);
+    RequireLength(path, at + "result", r.size(), kResultReals * kept, "7 per wall contact");
+    c.result.resize(kept);
     for (std::size_t k = 0; k < c.result.size(); ++k)
     {
         const Real* x = &r[kResultReals * k];
@@ -78,6 +114,9 @@ ContactList ReadContacts(hid_t loc, const std::string& name)
     c.point = h5::ReadVectors(g.Id(), "point");
     const std::vector<Real> geo = h5::ReadReal(g.Id(), "geometry");
     const std::vector<std::uint8_t> feature = h5::ReadU8(g.Id(), "feature");
+    RequireLength(path, at + "point", c.point.size(), kept, "one per wall contact");
+    RequireLength(path, at + "feature", feature.size(), kept, "one per wall contact");
+    RequireLength(path, at + "geometry", geo.size(), kGeometryReals * kept, "10 per wall contact");
     c.geometry.resize(feature.size());
     for (std::size_t k = 0; k < feature.size(); ++k)
     {
@@ -90,6 +129,11 @@ ContactList ReadContacts(hid_t loc, const std::string& name)
     }
     c.present = h5::ReadU8(g.Id(), "present");
     c.touching = h5::ReadU8(g.Id(), "touching");
+    RequireFinite(path, at + "result", r);
+    RequireFinite(path, at + "point", c.point);
+    RequireFinite(path, at + "geometry", geo);
+    RequireLength(path, at + "present", c.present.size(), kept, "one per wall contact");
+    RequireLength(path, at + "touching", c.touching.size(), n, "one per key");
     return c;
 }
 } // namespace
@@ -176,10 +220,43 @@ CheckpointData ReadCheckpoint(const std::string& path)
     w.wallMotion = h5::ReadReal(g.Id(), "wall_motion");
     w.wallRemoved = h5::ReadU8(g.Id(), "wall_removed");
     w.forceRebuild = h5::GetAttrInt(g.Id(), "force_rebuild") != 0;
-    w.pairs = ReadContacts(g.Id(), "pairs");
-    w.walls = ReadContacts(g.Id(), "walls");
+    w.pairs = ReadContacts(g.Id(), "pairs", path);
+    w.walls = ReadContacts(g.Id(), "walls", path);
     d.rigid = h5::ReadReal(root, "rigid");
     d.rig = h5::ReadReal(root, "rig");
+    const std::size_t n = w.position.size();
+    const std::pair<const char*, std::size_t> clumpArrays[] = {
+        {"orientation", w.orientation.size()},
+        {"velocity", w.velocity.size()},
+        {"angular_momentum", w.angularMomentum.size()},
+        {"angular_velocity", w.angularVelocity.size()},
+        {"contact_velocity", w.contactVelocity.size()},
+        {"contact_angular_velocity", w.contactAngularVelocity.size()},
+        {"force", w.force.size()},
+        {"torque", w.torque.size()},
+        {"external_force", w.externalForce.size()},
+        {"rolling_moment", w.rollingMoment.size()}};
+    for (const auto& [name, size] : clumpArrays)
+        RequireLength(path, std::string("/granular/") + name, size, n,
+                      "one per clump, as /granular/position");
+    RequireLength(path, "/granular/wall_removed", w.wallRemoved.size(), w.wallMotion.size(),
+                  "one per wall, as /granular/wall_motion");
+    RequireFinite(path, "/granular/position", w.position);
+    RequireFinite(path, "/granular/orientation", w.orientation);
+    RequireFinite(path, "/granular/velocity", w.velocity);
+    RequireFinite(path, "/granular/angular_momentum", w.angularMomentum);
+    RequireFinite(path, "/granular/angular_velocity", w.angularVelocity);
+    RequireFinite(path, "/granular/contact_velocity", w.contactVelocity);
+    RequireFinite(path, "/granular/contact_angular_velocity", w.contactAngularVelocity);
+    RequireFinite(path, "/granular/force", w.force);
+    RequireFinite(path, "/granular/torque", w.torque);
+    RequireFinite(path, "/granular/external_force", w.externalForce);
+    RequireFinite(path, "/granular/reference", w.reference);
+    RequireFinite(path, "/granular/rolling_moment", w.rollingMoment);
+    RequireFinite(path, "/granular/wall_motion", w.wallMotion);
+    RequireFinite(path, "/rigid", d.rigid);
+    RequireFinite(path, "/rig", d.rig);
+    Require(std::isfinite(w.time), "checkpoint '", path, "': /granular time is not finite");
     return d;
 }
 

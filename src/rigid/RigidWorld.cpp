@@ -3,7 +3,9 @@
 #include "core/Error.h"
 
 #include <btBulletDynamicsCommon.h>
+
 #include <cmath>
+#include <limits>
 
 namespace grit
 {
@@ -300,6 +302,11 @@ void RigidWorld::LoadState(const std::vector<Real>& state)
     Require(state.size() == kBodyState * mImpl->bodies.size(), "rigid world: saved state holds ",
             state.size(), " numbers, expected ", kBodyState * mImpl->bodies.size(), " (",
             mImpl->bodies.size(), " bodies)");
+    // Bullet holds floats: a finite double beyond their range would become infinite inside it.
+    for (std::size_t k = 0; k < state.size(); ++k)
+        Require(std::isfinite(state[k]) && std::abs(state[k]) <= std::numeric_limits<float>::max(),
+                "rigid world: saved state number ", k, " (", state[k],
+                ") is not a finite single-precision value");
     const Real* in = state.data();
     for (std::size_t b = 0; b < mImpl->bodies.size(); ++b)
     {

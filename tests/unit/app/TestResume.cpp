@@ -9,6 +9,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <functional>
+#include <limits>
+
 using namespace grit;
 using namespace grit::test;
 
@@ -212,6 +215,57 @@ TEST_CASE("A checkpoint of another format is refused by name, not by a size", "[
     }
     CHECK_THROWS_WITH(RunScene(again), Catch::Contains("has format 1, this grit reads format 2") &&
                                            Catch::Contains("written by an older grit"));
+}
+
+TEST_CASE("A damaged checkpoint is refused naming the file and the dataset, and never read past",
+          "[app][checkpoint]")
+{
+    const auto dir = ScratchDir("resume-damaged");
+    RunOutcome r;
+    const RunOptions again = StoppedRun(WriteText(dir, "s.yaml", kMinimalScene), dir, 10, {}, r);
+    const std::string saved = (dir / "saved.h5").string();
+    std::filesystem::copy_file(r.checkpointPath, saved);
+    // Each damage is made on a fresh copy of the checkpoint, then the run is resumed from it.
+    const auto damaged = [&](const std::function<void(hid_t)>& damage)
+    {
+        std::filesystem::copy_file(saved, r.checkpointPath,
+                                   std::filesystem::copy_options::overwrite_existing);
+        h5::File f(r.checkpointPath, h5::Mode::ReadWrite);
+        h5::Handle g = h5::OpenGroup(f.Id(), "granular");
+        damage(g.Id());
+    };
+    damaged(
+        [](hid_t g)
+        {
+            std::vector<Vec3> torque = h5::ReadVectors(g, "torque");
+            torque.pop_back();
+            h5::Delete(g, "torque");
+            h5::WriteVectors(g, "torque", torque);
+        });
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains(r.checkpointPath) &&
+                                           Catch::Contains("/granular/torque holds 0 entries, expected 1"));
+    damaged(
+        [](hid_t g)
+        {
+            std::vector<Vec3> x = h5::ReadVectors(g, "position");
+            x[0].z() = std::numeric_limits<Real>::quiet_NaN();
+            h5::Delete(g, "position");
+            h5::WriteVectors(g, "position", x);
+        });
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("/granular/position entry 0 is not finite"));
+    // A wall-contact list whose features outnumber its keys: read as it was, it ran past the geometry.
+    damaged(
+        [](hid_t g)
+        {
+            h5::Handle w = h5::OpenGroup(g, "walls");
+            std::vector<std::uint8_t> feature = h5::ReadU8(w.Id(), "feature");
+            feature.push_back(0);
+            h5::Delete(w.Id(), "feature");
+            h5::Write(w.Id(), "feature", feature.data(), {hsize_t(feature.size())});
+        });
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("/granular/walls/feature holds"));
+    std::filesystem::copy_file(saved, r.checkpointPath, std::filesystem::copy_options::overwrite_existing);
+    CHECK(RunScene(again).exitCode == 0);
 }
 
 TEST_CASE("A run can end by wheel travel instead of time", "[app]")

@@ -133,3 +133,24 @@ TEST_CASE(
         CHECK(w.Position(b).x() == Approx(start.x()).epsilon(1e-7));
     }
 }
+
+TEST_CASE("A saved rigid state restores bitwise; a wrong length or a value beyond float is refused",
+          "[rigid]")
+{
+    RigidWorld w(Vec3(0, 0, -9.81));
+    w.AddBody(Wheel(Vec3(0, 0, 1)));
+    for (int k = 0; k < 10; ++k)
+        w.Step(1e-3);
+    const std::vector<Real> saved = w.SaveState();
+    RigidWorld again(Vec3(0, 0, -9.81));
+    again.AddBody(Wheel(Vec3(0, 0, 1)));
+    again.LoadState(saved);
+    CHECK(again.SaveState() == saved);
+    std::vector<Real> bad = saved;
+    bad.pop_back();
+    CHECK_THROWS_WITH(again.LoadState(bad), Catch::Contains("expected " + std::to_string(saved.size())));
+    bad = saved;
+    bad[2] = 1e300; // finite as a double, infinite as Bullet's float
+    CHECK_THROWS_WITH(again.LoadState(bad),
+                      Catch::Contains("number 2") && Catch::Contains("single-precision"));
+}
