@@ -213,6 +213,7 @@ int CheckMain(int argc, char** argv)
                        for (const auto& file : a.positional)
                        {
                            const Scene s = LoadScene(file, a.overrides);
+                           ValidateMeshes(s);
                            std::printf(
                                "# %s: valid (%zu materials, %zu templates, %zu particles, %zu walls%s%s, %zu "
                                "expectations)\n%s",

@@ -78,6 +78,18 @@ std::unique_ptr<ContactModel> MakeContactModel(const Scene& s)
     return WithContext(where, [&] { return registry.Create(name, PluginSettings(where, values)); });
 }
 
+void ValidateMeshes(const Scene& s)
+{
+    const auto load = [&](const std::string& key, const std::string& file)
+    { WithContext(s.file + ": " + key, [&] { return LoadMesh(file); }); };
+    for (const auto& w : s.walls)
+        if (w.type == "mesh") load("wall '" + w.name + "' file", w.file);
+    if (s.wheel) load("wheel.mesh", s.wheel->mesh);
+    if (s.ground) load("ground.mesh", s.ground->mesh);
+    for (const auto& b : s.bodies)
+        if (!b.mesh.empty()) load("body '" + b.name + "' mesh", b.mesh);
+}
+
 TemplateId TemplateIndex(const Scene& s, const std::string& name)
 {
     for (std::size_t k = 0; k < s.templates.size(); ++k)

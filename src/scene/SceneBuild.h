@@ -24,6 +24,9 @@ std::vector<std::vector<std::size_t>> AddSceneWalls(const Scene& s, GranularWorl
 void AddSceneParticles(const Scene& s, GranularWorld& w);
 /// Builds every plugin the scene names once, so bad plugin settings fail before a run starts.
 void ValidatePlugins(const Scene& s);
+/// Loads every mesh file the scene names (walls, wheel, ground, bodies), so that `grit check` refuses
+/// an unreadable or empty one as a run would, naming the scene file and the key.
+void ValidateMeshes(const Scene& s);
 TemplateId TemplateIndex(const Scene& s, const std::string& name);
 const ScaleDistribution* FindDistribution(const Scene& s, const std::string& name);
 

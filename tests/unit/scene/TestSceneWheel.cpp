@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "rigid/MeshImport.h"
 #include "rigid/MeshMass.h"
+#include "scene/SceneBuild.h"
 #include "scene/Simulation.h"
 
 #include <catch2/catch.hpp>
@@ -84,4 +85,15 @@ TEST_CASE("A driver's own check of its settings names the scene file and the key
     }();
     CHECK_THAT(twice, Catch::Contains("unknown key 'spin'"));
     CHECK(twice.find("wheel.driver.settings") == twice.rfind("wheel.driver.settings"));
+}
+
+TEST_CASE("grit check's mesh validation loads each mesh and names the scene and key of a bad one", "[scene]")
+{
+    const std::string scene = GRIT_SOURCE_DIR "/tests/data/tiny_rig.yaml";
+    CHECK_NOTHROW(ValidateMeshes(LoadScene(scene)));
+    const auto dir = ScratchDir("mesh-check");
+    const std::string junk = WriteText(dir, "junk.obj", "this is not a mesh\n");
+    const Scene s = LoadScene(scene, {"wheel.mesh=" + junk});
+    CHECK_THROWS_WITH(ValidateMeshes(s),
+                      Catch::Contains("tiny_rig.yaml: wheel.mesh: mesh file '" + junk + "'"));
 }
