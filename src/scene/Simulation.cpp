@@ -2,6 +2,7 @@
 
 #include "BuiltinDrivers.h"
 #include "core/Error.h"
+#include "core/Log.h"
 #include "coupling/MeshWall.h"
 #include "rigid/MeshImport.h"
 #include "rigid/MeshMass.h"
@@ -58,7 +59,15 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
     // A scene of rigid bodies alone has no Rayleigh step (and must give time_step).
     mRayleigh = mSoil->Particles().SphereCount() > 0 ? mSoil->RayleighTimeStep() : 0.0;
     if (mScene.solver.timeStep > 0)
+    {
         mSoil->SetTimeStep(mScene.solver.timeStep);
+        // A given step beyond the Rayleigh step does not resolve a contact (DEM practice keeps it to a
+        // fraction, 0.2 to 0.4; the paper 0.05): the run goes on, with a warning, as a user may mean it.
+        if (mRayleigh > 0 && mScene.solver.timeStep > mRayleigh)
+            Log(LogLevel::Warning, mScene.file, ": solver.time_step = ", mScene.solver.timeStep, " s is ",
+                mScene.solver.timeStep / mRayleigh, " times the Rayleigh step (", mRayleigh,
+                " s); contacts will not be resolved (give at most a fraction of it, or rayleigh_fraction)");
+    }
     else
         mSoil->SetTimeStepFraction(mScene.solver.rayleighFraction);
 
