@@ -76,17 +76,14 @@ SavedBed LoadBed(const std::string& path)
             "bed file '", path, "': datasets under /bed differ in length");
     // A damaged or hand-edited file is refused here, naming its row, rather than deep in the world
     // whose message could not say which file the clump came from.
+    const std::string subject = "bed file '" + path + "'";
+    h5::RequireFinite(subject, "/bed/position", b.position, "");
+    h5::RequireFinite(subject, "/bed/velocity", b.velocity, "");
+    h5::RequireFinite(subject, "/bed/angular_velocity", b.angularVelocity, "");
+    h5::RequireFinite(subject, "/bed/orientation", b.orientation, "");
     for (std::size_t c = 0; c < n; ++c)
-    {
-        const char* bad = !b.position[c].allFinite()                       ? "position"
-                          : !b.velocity[c].allFinite()                     ? "velocity"
-                          : !b.angularVelocity[c].allFinite()              ? "angular_velocity"
-                          : !b.orientation[c].coeffs().allFinite()         ? "orientation"
-                          : !(std::isfinite(b.scale[c]) && b.scale[c] > 0) ? "scale"
-                                                                           : nullptr;
-        Require(bad == nullptr, "bed file '", path, "': /bed/", bad ? bad : "", " row ", c,
-                " is not finite (or, for scale, not positive)");
-    }
+        Require(std::isfinite(b.scale[c]) && b.scale[c] > 0, subject, ": /bed/scale row ", c,
+                " is not a positive number (", b.scale[c], ")");
     b.section = h5::GetAttrString(g.Id(), "section");
     b.material = h5::GetAttrString(g.Id(), "material");
     b.surface = h5::GetAttrReal(g.Id(), "surface_height_m");

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <type_traits>
 #include <utility>
 
 namespace grit
@@ -69,18 +68,8 @@ void RequireLength(const std::string& path, const std::string& name, std::size_t
 
 template <typename V> void RequireFinite(const std::string& path, const std::string& name, const V& values)
 {
-    for (std::size_t k = 0; k < values.size(); ++k)
-    {
-        bool ok;
-        if constexpr (std::is_same_v<typename V::value_type, Quat>)
-            ok = values[k].coeffs().allFinite();
-        else if constexpr (std::is_same_v<typename V::value_type, Vec3>)
-            ok = values[k].allFinite();
-        else
-            ok = std::isfinite(values[k]);
-        Require(ok, "checkpoint '", path, "': ", name, " entry ", k,
-                " is not finite; the file is damaged: run the case again without --resume");
-    }
+    h5::RequireFinite("checkpoint '" + path + "'", name, values,
+                      "; the file is damaged: run the case again without --resume");
 }
 
 ContactList ReadContacts(hid_t loc, const std::string& name, const std::string& path)

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 
+#include <cmath>
 #include <filesystem>
 #include <system_error>
 
@@ -96,6 +97,48 @@ void Handle::Reset()
 {
     if (mId >= 0 && mClose) mClose(mId);
     mId = -1;
+}
+
+namespace
+{
+bool Finite(Real x)
+{
+    return std::isfinite(x);
+}
+bool Finite(const Vec3& x)
+{
+    return x.allFinite();
+}
+bool Finite(const Quat& x)
+{
+    return x.coeffs().allFinite();
+}
+
+template <typename T>
+void RequireFiniteRows(const std::string& subject, const std::string& dataset, const std::vector<T>& v,
+                       const std::string& remedy)
+{
+    for (std::size_t k = 0; k < v.size(); ++k)
+        Require(Finite(v[k]), subject, ": ", dataset, " row ", k, " is not finite", remedy);
+}
+} // namespace
+
+void RequireFinite(const std::string& subject, const std::string& dataset, const std::vector<Real>& v,
+                   const std::string& remedy)
+{
+    RequireFiniteRows(subject, dataset, v, remedy);
+}
+
+void RequireFinite(const std::string& subject, const std::string& dataset, const std::vector<Vec3>& v,
+                   const std::string& remedy)
+{
+    RequireFiniteRows(subject, dataset, v, remedy);
+}
+
+void RequireFinite(const std::string& subject, const std::string& dataset, const std::vector<Quat>& v,
+                   const std::string& remedy)
+{
+    RequireFiniteRows(subject, dataset, v, remedy);
 }
 
 File::File(const std::string& path, Mode mode) : mPath(path)

@@ -77,6 +77,15 @@ std::vector<Vec3> ReadVectors(hid_t loc, const std::string& name);
 void WriteQuaternions(hid_t loc, const std::string& name, const std::vector<Quat>& q);
 std::vector<Quat> ReadQuaternions(hid_t loc, const std::string& name);
 
+/// Refuses a dataset read back with a non-finite number: a GritError "<subject>: <dataset> row k is
+/// not finite<remedy>", where subject names the file (e.g. "checkpoint 'dir/checkpoint.h5'").
+void RequireFinite(const std::string& subject, const std::string& dataset, const std::vector<Real>& v,
+                   const std::string& remedy);
+void RequireFinite(const std::string& subject, const std::string& dataset, const std::vector<Vec3>& v,
+                   const std::string& remedy);
+void RequireFinite(const std::string& subject, const std::string& dataset, const std::vector<Quat>& v,
+                   const std::string& remedy);
+
 /// A one-dimensional double dataset that grows by appending (chunked, unlimited).
 void CreateAppendable(hid_t loc, const std::string& name, hsize_t chunk);
 void Append(hid_t loc, const std::string& name, const std::vector<Real>& values);

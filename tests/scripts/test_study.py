@@ -2,8 +2,6 @@
 """tools/study: its steps name the case folders their tools write (so --list counts what is finished
 and a rerun skips it), their command lines parse with their tools' own parsers, and a step name it
 does not know is refused by name."""
-import importlib.machinery
-import importlib.util
 import os
 import subprocess
 import sys
@@ -49,10 +47,8 @@ with tempfile.TemporaryDirectory() as out:
 # Two steps never run on one case at once: with 1311's slip sweep running, 1311 at slip 0.2 and the
 # convergence base cases (1311 and 1706 at 0.1 and 0.4) wait, and the next clear step goes instead.
 sys.path.insert(0, tools)  # the study's shared modules (study_tools, ...), as for the script itself
-loader = importlib.machinery.SourceFileLoader("study", os.path.join(tools, "study"))
-spec = importlib.util.spec_from_loader("study", loader)
-study = importlib.util.module_from_spec(spec)
-loader.exec_module(study)
+import study_tools  # noqa: E402
+study = study_tools.tool_module("study")
 steps = {s[0]: s for s in study.STEPS}
 todo = [steps[n] for n in ["m1311", "c1311", "m1706", "deeper"]]
 check(study.next_clear("/o", todo, [steps["s1311"]]) is steps["m1706"], "the first step clear of s1311")

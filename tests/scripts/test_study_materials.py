@@ -1,19 +1,15 @@
 #!/usr/bin/python3
 """tools/study_materials.py and tools/sweep's bed steps: restitution read from scenes/materials/gemm.yaml,
 the strongly damped materials' beds at half the step, and the command line's own bed_step kept."""
-import importlib.machinery
-import importlib.util
 import os
 import sys
 
 tools = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
 sys.path.insert(0, tools)
+import study_tools  # noqa: E402
 import study_materials  # noqa: E402
 
-loader = importlib.machinery.SourceFileLoader("sweep", os.path.join(tools, "sweep"))
-spec = importlib.util.spec_from_loader("sweep", loader)
-sweep = importlib.util.module_from_spec(spec)
-loader.exec_module(sweep)
+sweep = study_tools.tool_module("sweep")
 
 
 def check(ok, what):

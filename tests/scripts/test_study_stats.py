@@ -1,13 +1,12 @@
 #!/usr/bin/python3
 """tools/study_stats.py: the scatter between beds that tools/convergence and tools/validation_report
 both use, against numbers worked by hand, and the two tools agreeing on it."""
-import importlib.machinery
-import importlib.util
 import os
 import sys
 
 tools = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
 sys.path.insert(0, tools)
+import study_tools  # noqa: E402
 import study_stats  # noqa: E402
 
 
@@ -38,10 +37,7 @@ none = study_stats.scatter_between_beds({("1311", 0.2): [{"q": 1}]}, ["q"])["q"]
 check(not none and none.at(0.2) == 0.0, "nothing repeated: no floor")
 
 # Both tools reach the same number through the module.
-loader = importlib.machinery.SourceFileLoader("convergence", os.path.join(tools, "convergence"))
-spec = importlib.util.spec_from_loader("convergence", loader)
-conv = importlib.util.module_from_spec(spec)
-loader.exec_module(conv)
+conv = study_tools.tool_module("convergence")
 runs = {"base": {("1311", 0.2): {q: "10" for q, _ in conv.QUANTITIES}},
         "seed2": {("1311", 0.2): {q: "11" for q, _ in conv.QUANTITIES}},
         "dt4": {("1311", 0.2): {q: "50" for q, _ in conv.QUANTITIES}}}

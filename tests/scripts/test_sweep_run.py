@@ -1,8 +1,6 @@
 #!/usr/bin/python3
 """tools/sweep's run(): a grit that cannot be started for a moment (as while a rebuild relinks it) is
 tried again instead of ending the sweep, and one that never becomes startable is an error in the end."""
-import importlib.machinery
-import importlib.util
 import os
 import sys
 import tempfile
@@ -10,10 +8,9 @@ import threading
 
 tools = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
 sys.path.insert(0, tools)
-loader = importlib.machinery.SourceFileLoader("sweep", os.path.join(tools, "sweep"))
-spec = importlib.util.spec_from_loader("sweep", loader)
-sweep = importlib.util.module_from_spec(spec)
-loader.exec_module(sweep)
+import study_tools  # noqa: E402
+
+sweep = study_tools.tool_module("sweep")
 
 failed = 0
 

@@ -252,7 +252,7 @@ TEST_CASE("A damaged checkpoint is refused naming the file and the dataset, and 
             h5::Delete(g, "position");
             h5::WriteVectors(g, "position", x);
         });
-    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("/granular/position entry 0 is not finite"));
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("/granular/position row 0 is not finite"));
     // A wall-contact list whose features outnumber its keys: read as it was, it ran past the geometry.
     damaged(
         [](hid_t g)
