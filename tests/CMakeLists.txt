@@ -15,6 +15,7 @@ add_executable(grit_tests
   unit/granular/TestMaterial.cpp
   unit/granular/TestPluginLoading.cpp
   unit/granular/TestWallRemoval.cpp
+  unit/granular/TestNonFinite.cpp
   unit/granular/TestBedFill.cpp
   unit/rigid/TestMeshImport.cpp
   unit/rigid/TestRigidWorld.cpp

@@ -26,14 +26,15 @@ def call(cmd, cwd=None, time_limit_s=TIME_LIMIT_S):
 
 
 def judge(rc, err, allowed, named, running_ok=False, time_limit_s=TIME_LIMIT_S):
-    """Passes an exit status in `allowed`; an input error (exit 3) must also name one of `named` (a
-    file, or the --set it came from). A run still going at the limit passes only with running_ok."""
+    """Passes an exit status in `allowed`; an input error (exit 3) or a failed run (exit 4, a state
+    blown up by the mutated values) must also name one of `named` (a file, or the --set it came
+    from). A run still going at the limit passes only with running_ok."""
     if rc == "timeout":
         return None if running_ok else "no answer in %d s" % time_limit_s
     if rc < 0:
         return "killed by signal %d" % -rc
     if rc not in allowed:
         return "exit %d" % rc
-    if rc == 3 and not any(n in err for n in named):
-        return "input error naming none of: " + ", ".join(named)
+    if rc in (3, 4) and not any(n in err for n in named):
+        return ("input error" if rc == 3 else "failed run") + " naming none of: " + ", ".join(named)
     return None

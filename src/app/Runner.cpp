@@ -186,63 +186,90 @@ RunOutcome RunScene(const RunOptions& opt)
     auto lastLine = std::chrono::steady_clock::now();
     const Real startX = sim.Rig() ? sim.Rigid()->Position(sim.Rig()->Wheel()).x() : 0.0;
     gStopSignal = 0;
-    while (!sim.Finished())
+    // A run that fails part way keeps what it wrote: the rows so far are flushed, the result says
+    // "failed" and why, and the last checkpoint (never one of a blown-up state) stays resumable.
+    std::uint64_t checkpointStep = opt.resume.empty() ? 0 : start;
+    try
     {
-        sim.Step();
-        const std::uint64_t step = sim.StepCount();
-        if (step % every == 0)
+        while (!sim.Finished())
         {
-            sim.Sample(row);
-            result->Add(row);
-            out.table.rows.push_back(row);
-        }
-        if (o.snapshotEvery > 0 && step % std::uint64_t(o.snapshotEvery) == 0)
-            result->Snapshot(step, sim.Time(), sim.Soil().Particles(), Placed(sim));
-        const bool stop = gStopSignal != 0 || (opt.interruptAfter > 0 && step - start >= opt.interruptAfter);
-        if (stop || (o.checkpointEvery > 0 && step % std::uint64_t(o.checkpointEvery) == 0))
-        {
-            result->Flush();
-            WriteCheckpoint(out.checkpointPath,
-                            Capture(sim, bed, result->Path(), result->Records(), runWall()));
-        }
-        if (stop)
-        {
-            out.interrupted = true;
-            out.exitCode = gStopSignal == SIGTERM ? 143 : 130;
-            result->SetAttribute("status",
-                                 std::string("interrupted; resume with --resume ") + out.checkpointPath);
-            result->Flush();
-            progress.Done();
-            std::fprintf(stderr, "grit: stopped at step %llu (t = %.6g s); checkpoint %s\n",
-                         (unsigned long long)step, sim.Time(), out.checkpointPath.c_str());
-            out.stateHash = sim.Soil().StateHash();
-            out.steps = step;
-            out.wallSeconds = runWall();
-            out.processWallSeconds = out.wallSeconds - priorWall;
-            return out;
-        }
-        const auto now = std::chrono::steady_clock::now();
-        if (std::chrono::duration<double>(now - lastLine).count() > 0.5)
-        {
-            lastLine = now;
-            const double wall = std::chrono::duration<double>(now - t0).count();
-            const double rate = double(step - start) / std::max(1e-9, wall);
-            double left = (endTime - sim.Time()) / dt / std::max(1e-9, rate);
-            char line[200];
-            if (sim.Rig())
+            sim.Step();
+            const std::uint64_t step = sim.StepCount();
+            if (step % every == 0)
             {
-                const Real x = sim.Rigid()->Position(sim.Rig()->Wheel()).x();
-                // A travel end: extrapolate the distance still to go at the average speed so far.
-                if (scene.solver.endWheelX && x > startX)
-                    left = std::min(left, wall * (*scene.solver.endWheelX - x) / (x - startX));
-                std::snprintf(line, sizeof line, "t = %.4f s  wheel x = %.4f m  %.0f steps/s  ETA %.0f s",
-                              sim.Time(), x, rate, left);
+                sim.RequireFiniteState();
+                sim.Sample(row);
+                result->Add(row);
+                out.table.rows.push_back(row);
             }
-            else
-                std::snprintf(line, sizeof line, "t = %.6g s  %.0f steps/s  ETA %.0f s", sim.Time(), rate,
-                              left);
-            progress.Line(line);
+            if (o.snapshotEvery > 0 && step % std::uint64_t(o.snapshotEvery) == 0)
+                result->Snapshot(step, sim.Time(), sim.Soil().Particles(), Placed(sim));
+            const bool stop =
+                gStopSignal != 0 || (opt.interruptAfter > 0 && step - start >= opt.interruptAfter);
+            if (stop || (o.checkpointEvery > 0 && step % std::uint64_t(o.checkpointEvery) == 0))
+            {
+                sim.RequireFiniteState();
+                result->Flush();
+                WriteCheckpoint(out.checkpointPath,
+                                Capture(sim, bed, result->Path(), result->Records(), runWall()));
+                checkpointStep = step;
+            }
+            if (stop)
+            {
+                out.interrupted = true;
+                out.exitCode = gStopSignal == SIGTERM ? 143 : 130;
+                result->SetAttribute("status",
+                                     std::string("interrupted; resume with --resume ") + out.checkpointPath);
+                result->Flush();
+                progress.Done();
+                std::fprintf(stderr, "grit: stopped at step %llu (t = %.6g s); checkpoint %s\n",
+                             (unsigned long long)step, sim.Time(), out.checkpointPath.c_str());
+                out.stateHash = sim.Soil().StateHash();
+                out.steps = step;
+                out.wallSeconds = runWall();
+                out.processWallSeconds = out.wallSeconds - priorWall;
+                return out;
+            }
+            const auto now = std::chrono::steady_clock::now();
+            if (std::chrono::duration<double>(now - lastLine).count() > 0.5)
+            {
+                lastLine = now;
+                const double wall = std::chrono::duration<double>(now - t0).count();
+                const double rate = double(step - start) / std::max(1e-9, wall);
+                double left = (endTime - sim.Time()) / dt / std::max(1e-9, rate);
+                char line[200];
+                if (sim.Rig())
+                {
+                    const Real x = sim.Rigid()->Position(sim.Rig()->Wheel()).x();
+                    // A travel end: extrapolate the distance still to go at the average speed so far.
+                    if (scene.solver.endWheelX && x > startX)
+                        left = std::min(left, wall * (*scene.solver.endWheelX - x) / (x - startX));
+                    std::snprintf(line, sizeof line, "t = %.4f s  wheel x = %.4f m  %.0f steps/s  ETA %.0f s",
+                                  sim.Time(), x, rate, left);
+                }
+                else
+                    std::snprintf(line, sizeof line, "t = %.6g s  %.0f steps/s  ETA %.0f s", sim.Time(), rate,
+                                  left);
+                progress.Line(line);
+            }
         }
+        sim.RequireFiniteState();
+    }
+    catch (const std::exception& e)
+    {
+        progress.Done();
+        const std::string where = checkpointStep > 0 || !opt.resume.empty()
+                                      ? "; the last checkpoint, " + out.checkpointPath + ", holds step " +
+                                            std::to_string(checkpointStep)
+                                      : std::string("; no checkpoint was written");
+        result->SetAttribute("status", std::string("failed: ") + e.what());
+        result->Flush();
+        const std::string kept = "; the result file " + result->Path() + " keeps its " +
+                                 std::to_string(result->Records()) + " records" + where;
+        if (dynamic_cast<const NumericalFailure*>(&e))
+            throw NumericalFailure(scene.file + ": " + e.what() + kept);
+        if (dynamic_cast<const GritError*>(&e)) throw GritError(e.what() + kept);
+        throw std::runtime_error(e.what() + kept);
     }
     progress.Done();
     if (sim.StepCount() % every != 0)

@@ -16,6 +16,14 @@ public:
     explicit GritError(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// A run that went wrong numerically (a state turned NaN or infinite): not the input's form, so
+/// grit reports it as a failed run (exit code 4), not as bad input.
+class NumericalFailure : public std::runtime_error
+{
+public:
+    explicit NumericalFailure(const std::string& message) : std::runtime_error(message) {}
+};
+
 /// Builds a message from stream-able parts and throws a GritError.
 template <typename... Parts> [[noreturn]] void Fail(const Parts&... parts)
 {

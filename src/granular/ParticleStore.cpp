@@ -106,6 +106,20 @@ Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& r
     return worst;
 }
 
+std::size_t ParticleStore::FirstNonFinite() const
+{
+    for (std::size_t c = 0; c < ClumpCount(); ++c)
+    {
+        if (!position[c].allFinite() || !orientation[c].coeffs().allFinite() || !velocity[c].allFinite() ||
+            !angularMomentum[c].allFinite())
+            return c;
+        // Finite but absurd (a speed beyond about 1.3e154 m/s): its kinetic energy overflows.
+        if (!std::isfinite(mass[c] * velocity[c].squaredNorm() + angularVelocity[c].dot(angularMomentum[c])))
+            return c;
+    }
+    return ClumpCount();
+}
+
 void ParticleStore::UpdateSpherePositions()
 {
     const std::size_t n = ClumpCount();

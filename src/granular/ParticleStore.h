@@ -76,6 +76,10 @@ struct ParticleStore
     std::uint32_t AddClump(const ClumpTemplate& tpl, TemplateId tid, const Vec3& x, const Quat& q, Real s,
                            MaterialId mat, Real rho, const Vec3& v, const Vec3& w);
 
+    /// Index of the first clump whose position, orientation, velocity or angular momentum is not
+    /// finite (NaN or infinite), or whose kinetic energy overflows, or ClumpCount() when none is.
+    std::size_t FirstNonFinite() const;
+
     /// Recomputes every sphere's world position and kinematics record from its owner's state.
     void UpdateSpherePositions();
     /// Same for the spheres of clump c; returns the largest squared distance (m^2) of those spheres

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <omp.h>
+#include <sstream>
 
 namespace grit
 {
@@ -160,9 +161,34 @@ void GranularWorld::Prepare()
     mDirty = false;
 }
 
+void GranularWorld::RequireFiniteState(bool midStep) const
+{
+    const ParticleStore& P = mParticles;
+    const std::size_t c = P.FirstNonFinite();
+    if (c == P.ClumpCount()) return;
+    auto v = [](const Vec3& a)
+    {
+        std::ostringstream s;
+        s << "(" << a.x() << ", " << a.y() << ", " << a.z() << ")";
+        return s.str();
+    };
+    const Real rayleigh = RayleighTimeStep();
+    std::ostringstream s;
+    s << "the state became non-finite " << (midStep ? "during step " : "by the end of step ")
+      << (midStep ? mStep + 1 : mStep) << (midStep ? " (from t = " : " (t = ") << mTime << " s): particle "
+      << c << " (id " << P.id[c] << ") has position " << v(P.position[c]) << " m, velocity "
+      << v(P.velocity[c]) << " m/s, angular momentum " << v(P.angularMomentum[c])
+      << " kg m^2/s. The time step is " << mDt << " s";
+    if (rayleigh > 0 && std::isfinite(rayleigh)) s << " (" << mDt / rayleigh << " x the Rayleigh step)";
+    s << "; a step too large for the stiffest contact, or a material or particle value far out of "
+         "range (stiffness, density, radius, gravity), blows a run up like this";
+    throw NumericalFailure(s.str());
+}
+
 void GranularWorld::Rebuild()
 {
     ParticleStore& P = mParticles;
+    RequireFiniteState(true);
     if (mSettings.domain.AnyPeriodic())
     {
         for (std::size_t c = 0; c < P.ClumpCount(); ++c)

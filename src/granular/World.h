@@ -83,6 +83,11 @@ public:
     /// Force (N) and torque about point `about` (N m) the particles exert on wall k.
     void WallWrench(std::size_t k, const Vec3& about, Vec3& force, Vec3& torque) const;
     std::size_t WallCount() const { return mWalls.size(); }
+    /// Throws NumericalFailure naming the first clump whose state is NaN or infinite, or whose kinetic
+    /// energy overflows (a step blew up).
+    /// Every neighbour rebuild checks this first (`midStep`: the message names the step under way),
+    /// as a cell grid cannot place such a sphere.
+    void RequireFiniteState(bool midStep = false) const;
     /// FNV-1a hash of positions, orientations, velocities and angular momenta.
     std::uint64_t StateHash() const;
     const ContactList& PairContacts() const { return mPairs; }

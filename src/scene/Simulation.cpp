@@ -13,6 +13,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <sstream>
 
 namespace grit
 {
@@ -321,6 +322,29 @@ bool Simulation::Finished() const
     if (mScene.solver.endWheelX && mRig)
         return mRigid->Position(mRig->Wheel()).x() >= *mScene.solver.endWheelX;
     return false;
+}
+
+void Simulation::RequireFiniteState() const
+{
+    mSoil->RequireFiniteState();
+    if (!mRigid) return;
+    auto check = [&](BodyHandle b, const std::string& what)
+    {
+        const Vec3 x = mRigid->Position(b), v = mRigid->Velocity(b), w = mRigid->AngularVelocity(b);
+        if (x.allFinite() && v.allFinite() && w.allFinite() && mRigid->Orientation(b).coeffs().allFinite())
+            return;
+        std::ostringstream s;
+        s << "the state became non-finite by the end of step " << mSoil->StepCount()
+          << " (t = " << mSoil->Time() << " s): " << what << " has position (" << x.transpose()
+          << ") m, velocity (" << v.transpose() << ") m/s, angular velocity (" << w.transpose()
+          << ") rad/s; a time step too large for a joint or a contact, or a mass or inertia far out of "
+             "range, "
+             "blows a run up like this";
+        throw NumericalFailure(s.str());
+    };
+    if (mRig) check(mRig->Wheel(), "the wheel");
+    for (std::size_t k = 0; k < mBodies.size(); ++k)
+        check(mBodies[k], "body '" + mScene.bodies[k].name + "'");
 }
 
 void Simulation::Sample(std::vector<Real>& row) const

@@ -55,6 +55,9 @@ public:
     /// State of the rig or of the body coupling and joint drivers, for checkpoints.
     std::vector<Real> SaveCouplingState() const;
     void LoadCouplingState(const std::vector<Real>& s);
+    /// Throws NumericalFailure when the soil's or a rigid body's state is NaN or infinite (the run
+    /// blew up), naming the particle or body.
+    void RequireFiniteState() const;
     /// Rayleigh fraction the time step amounts to.
     Real RayleighFraction() const { return mRayleigh > 0 ? mSoil->TimeStep() / mRayleigh : 0.0; }
 

@@ -37,3 +37,12 @@ set +e
 msg=$("$grit" track "$src/tests/scenes/wheel_rest.yaml" --set variables.bed_dir="$work/no-beds" 2>&1); rc=$?
 set -e
 [ $rc -eq 3 ] && [[ "$msg" == *"bed.file"*"does not exist"* ]] || { echo "grit track without its bed: rc $rc, '$msg'"; exit 1; }
+
+# A run that blows up exits 4 ("run failed"), naming the scene and the particle; its result says so.
+set +e
+msg=$("$grit" run "$src/tests/scenes/jkr_pull_off.yaml" -o "$work/blown" --quiet --set 'gravity=[0,0,1e300]' 2>&1); rc=$?
+set -e
+[ $rc -eq 4 ] && [[ "$msg" == *"jkr_pull_off.yaml: the state became non-finite"*"particle 0"* ]] ||
+  { echo "a blown-up run: rc $rc, '$msg'"; exit 1; }
+/usr/bin/python3 -c "import h5py, sys; s = h5py.File(sys.argv[1]).attrs['status']; s = s.decode() if isinstance(s, bytes) else s; sys.exit(0 if s.startswith('failed: ') else 1)" "$work/blown/result.h5" ||
+  { echo "a blown-up run's result does not say it failed"; exit 1; }

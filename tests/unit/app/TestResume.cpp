@@ -2,6 +2,7 @@
 // bitwise (particles, contact histories, the wheel and its driver).
 #include "../scene/SceneFiles.h"
 #include "app/Runner.h"
+#include "core/Error.h"
 #include "core/Parallel.h"
 #include "io/BedFile.h"
 #include "io/Checkpoint.h"
@@ -328,4 +329,49 @@ TEST_CASE("A vehicle driving on Bullet ground contacts resumes close to, not bit
     const int x = a.table.Column("body_chassis_x");
     CHECK(std::abs(b2.table.rows.back()[x] - a.table.rows.back()[x]) < 1e-4);
     CHECK(std::abs(b2.table.rows.back()[vx] - a.table.rows.back()[vx]) < 0.01);
+}
+
+TEST_CASE("A run that blows up fails naming the particle, keeping its rows and its last good checkpoint",
+          "[app][checkpoint][nonfinite]")
+{
+    // Gravity of 1e157 m/s^2 upwards, dt = 5.41468e-5 s: after step n the sphere moves at n g dt, and
+    // v^2 overflows (v > sqrt(DBL_MAX) = 1.3408e154 m/s) by the end of step 25, which the row due
+    // there finds: after the checkpoints of steps 10 and 20 and the rows of steps 0, 5, ..., 20.
+    const auto dir = ScratchDir("blow-up");
+    RunOptions o;
+    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
+    o.overrides = {"gravity=[0,0,1e157]", "output.checkpoint_every=10"};
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    CHECK_THROWS_AS(RunScene(o), NumericalFailure);
+    std::string message;
+    try
+    {
+        RunScene(o);
+    }
+    catch (const NumericalFailure& e)
+    {
+        message = e.what();
+    }
+    CHECK_THAT(message, Catch::StartsWith(o.scene + ": the state became non-finite"));
+    CHECK_THAT(message, Catch::Contains("particle 0 (id 0)") && Catch::Contains("by the end of step 25") &&
+                            Catch::Contains("keeps its 5 records") && Catch::Contains("holds step 20"));
+    const std::string result = (dir / "out" / "result.h5").string();
+    {
+        h5::File f(result, h5::Mode::ReadOnly);
+        CHECK_THAT(h5::GetAttrString(f.Id(), "status"),
+                   Catch::StartsWith("failed: the state became non-finite"));
+        h5::Handle ts = h5::OpenGroup(f.Id(), "timeseries");
+        const std::vector<Real> t = h5::ReadReal(ts.Id(), "time"), z = h5::ReadReal(ts.Id(), "particle0_z");
+        REQUIRE(t.size() == 5);
+        for (const Real v : z)
+            CHECK(std::isfinite(v));
+    }
+    // The checkpoint is the finite state of step 20; resuming it fails again the same way.
+    const CheckpointData cp = ReadCheckpoint((dir / "out" / "checkpoint.h5").string());
+    CHECK(cp.world.step == 20);
+    CHECK(cp.records == 5);
+    o.resume = (dir / "out" / "checkpoint.h5").string();
+    CHECK_THROWS_WITH(RunScene(o),
+                      Catch::Contains("by the end of step 25") && Catch::Contains("holds step 20"));
 }
