@@ -16,6 +16,7 @@ add_executable(grit_tests
   unit/granular/TestPluginLoading.cpp
   unit/granular/TestWallRemoval.cpp
   unit/granular/TestNonFinite.cpp
+  unit/granular/TestSurfaceMap.cpp
   unit/granular/TestBedFill.cpp
   unit/rigid/TestMeshImport.cpp
   unit/rigid/TestRigidWorld.cpp
@@ -30,6 +31,7 @@ add_executable(grit_tests
   unit/scene/TestBedFactory.cpp
   unit/scene/TestSceneWheel.cpp
   unit/scene/TestTrack.cpp
+  unit/scene/TestBodySinkage.cpp
   unit/io/TestH5File.cpp
   unit/app/TestResume.cpp
   unit/plugins/TestContactGolden.cpp

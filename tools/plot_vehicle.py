@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """Plots a vehicle run: each soil-coupled wheel's vertical soil force, sinkage and slip, and the
-chassis' forward position, against time.
+chassis' forward position, against time. Sinkage is drawn against the bed's own surface under the
+wheel (body_<name>_local_sinkage, solid; none off the bed) where the result has it, and against
+the bed's mean surface (body_<name>_sinkage, dotted).
 
 usage: tools/plot_vehicle.py RESULT.h5 [-o OUT.png] [--chassis NAME]
 Wheels are the bodies with body_<name>_slip columns (wheel_radius set in the scene). SI units.
@@ -27,14 +29,22 @@ def main():
         if not wheels:
             raise SystemExit("%s has no wheel slip columns (set wheel_radius on the wheel bodies)" % a.result)
         data = {w: {q: ts["body_%s_%s" % (w, q)][:] for q in ["soil_fz", "sinkage", "slip"]} for w in wheels}
+        for w in wheels:
+            if "body_%s_local_sinkage" % w in ts:
+                data[w]["local_sinkage"] = ts["body_%s_local_sinkage" % w][:]
         x = ts["body_%s_x" % a.chassis][:] if "body_%s_x" % a.chassis in ts else None
     fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
     for w in wheels:
         axes[0].plot(t, data[w]["soil_fz"], lw=0.7, label=w)
-        axes[1].plot(t, data[w]["sinkage"], lw=0.7, label=w)
+        if "local_sinkage" in data[w]:
+            line = axes[1].plot(t, data[w]["local_sinkage"], lw=0.7, label=w)[0]
+            axes[1].plot(t, data[w]["sinkage"], ":", lw=0.7, color=line.get_color())
+        else:
+            axes[1].plot(t, data[w]["sinkage"], lw=0.7, label=w)
         axes[2].plot(t, data[w]["slip"], lw=0.7, label=w)
     axes[0].set_ylabel("vertical soil force (N)")
-    axes[1].set_ylabel("sinkage (m)")
+    local = any("local_sinkage" in data[w] for w in wheels)
+    axes[1].set_ylabel("sinkage (m)\nlocal; mean surface dotted" if local else "sinkage (m)")
     axes[2].set_ylabel("slip")
     axes[2].set_ylim(-0.5, 1.0)
     if x is not None:

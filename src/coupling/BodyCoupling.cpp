@@ -34,13 +34,16 @@ void BodyCoupling::EndSoil()
     }
 }
 
-Real BodyCoupling::LowestPoint(std::size_t k) const
+Vec3 BodyCoupling::LowestVertex(std::size_t k) const
 {
     const MeshWall& m = *mBodies[k].mesh;
     const Mat3 R = m.Orientation().toRotationMatrix();
-    Real low = 1e300;
+    Vec3 low = Vec3::Constant(1e300);
     for (const Vec3& v : m.BodyMesh().vertices)
-        low = std::min(low, (m.Position() + R * v).z());
+    {
+        const Vec3 x = m.Position() + R * v;
+        if (x.z() < low.z()) low = x;
+    }
     return low;
 }
 

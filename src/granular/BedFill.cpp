@@ -1,4 +1,5 @@
 #include "granular/BedFill.h"
+#include "granular/SurfaceMap.h"
 
 #include "core/Error.h"
 
@@ -169,50 +170,7 @@ Real SurfaceHeight(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int n
 
 Real UpperEnvelopeMean(const ParticleStore& p, const Vec3& lo, const Vec3& hi, Real spacing)
 {
-    Require(spacing > 0 && hi.x() > lo.x() && hi.y() > lo.y(), "upper envelope: empty window or spacing");
-    // Point k of an axis sits at lo + (k + 1/2) spacing; the axis holds those below hi.
-    auto count = [&](Real a, Real b)
-    {
-        int n = 0;
-        while (a + (n + 0.5) * spacing < b)
-            ++n;
-        return n;
-    };
-    const int nx = count(lo.x(), hi.x()), ny = count(lo.y(), hi.y());
-    Require(nx > 0 && ny > 0, "upper envelope: the window (", hi.x() - lo.x(), " x ", hi.y() - lo.y(),
-            " m) holds no point ", spacing, " m apart");
-    std::vector<Real> top(std::size_t(nx) * ny, lo.z());
-    // The points of an axis within r of c: k from ceil((c - r - lo) / h - 1/2) to floor(...).
-    auto span = [&](Real c, Real r, Real a, int n, int& k0, int& k1)
-    {
-        k0 = std::max(0, int(std::ceil((c - r - a) / spacing - 0.5)));
-        k1 = std::min(n - 1, int(std::floor((c + r - a) / spacing - 0.5)));
-    };
-    for (std::size_t s = 0; s < p.SphereCount(); ++s)
-    {
-        const Vec3& x = p.spherePosition[s];
-        const Real r = p.sphereRadius[s];
-        int i0, i1, j0, j1;
-        span(x.x(), r, lo.x(), nx, i0, i1);
-        span(x.y(), r, lo.y(), ny, j0, j1);
-        for (int j = j0; j <= j1; ++j)
-        {
-            const Real dy = lo.y() + (j + 0.5) * spacing - x.y();
-            for (int i = i0; i <= i1; ++i)
-            {
-                const Real dx = lo.x() + (i + 0.5) * spacing - x.x();
-                const Real d2 = r * r - dx * dx - dy * dy;
-                if (d2 <= 0) continue;
-                Real& t = top[std::size_t(j) * nx + i];
-                t = std::max(t, x.z() + std::sqrt(d2));
-            }
-        }
-    }
-    // Summed in grid order: the same bits at any thread count.
-    Real sum = 0;
-    for (Real t : top)
-        sum += t;
-    return sum / Real(top.size());
+    return SurfaceMap(p, lo, hi, spacing).Mean();
 }
 
 } // namespace grit

@@ -68,10 +68,10 @@ bool Tilted(const SurfaceStats& s);
 Real SurfaceHeight(const ParticleStore& p, const Vec3& lo, const Vec3& hi, int nx, int ny,
                    Real* rms = nullptr);
 
-/// Mean height (m) of the spheres' upper envelope over x in [lo.x, hi.x) and y in [lo.y, hi.y): at
-/// points `spacing` apart (m), the first half a spacing in from lo, the highest point of any sphere
-/// above the point (lo.z() where none is). Unlike the column tops of MeasureSurface it does not
-/// depend on where column edges fall, so it can compare a narrow strip with the whole bin.
+/// Mean height (m) of the spheres' upper envelope over x in [lo.x, hi.x) and y in [lo.y, hi.y), at
+/// points `spacing` apart (m): SurfaceMap(p, lo, hi, spacing).Mean(). Unlike the column tops of
+/// MeasureSurface it does not depend on where column edges fall, so it can compare a narrow strip
+/// with the whole bin.
 Real UpperEnvelopeMean(const ParticleStore& p, const Vec3& lo, const Vec3& hi, Real spacing);
 
 } // namespace grit

@@ -56,6 +56,22 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
         // Measured on the bed as saved, so a resumed run, whose particles come from its checkpoint
         // later, reports the same track as the run it continues.
         if (mScene.wheel) mTrack = MeasureTrack(mScene, mSoil->Particles());
+        const ParticleStore& P = mSoil->Particles();
+        if (!mScene.bodies.empty() && P.SphereCount() > 0)
+        {
+            // The same window and spacing as the track's bin (clear of the walls); a body's lowest
+            // vertex is read against the grains about it, a grain's diameter each way. As with the
+            // track, the envelope enters only as a departure from its own mean over the bin: the
+            // envelope sits lower than the column tops of the bed's surface height (it dips between
+            // grains), and the local sinkage is to be the mean-surface sinkage of a level bed.
+            const Vec3 margin = BedSurfaceMargin(*mScene.bed);
+            const Vec3 lo(mScene.bed->lo.x() + margin.x(), mScene.bed->lo.y() + margin.y(),
+                          mScene.bed->lo.z()),
+                hi(mScene.bed->hi.x() - margin.x(), mScene.bed->hi.y() - margin.y(), mScene.bed->hi.z());
+            mSurfaceMap = SurfaceMap(P, lo, hi, kTrackGridSpacing);
+            mLocalRadius = 2 * *std::max_element(P.sphereRadius.begin(), P.sphereRadius.end());
+            mSurfaceMapMean = mSurfaceMap.Mean();
+        }
     }
     // A scene of rigid bodies alone has no Rayleigh step (and must give time_step).
     mRayleigh = mSoil->Particles().SphereCount() > 0 ? mSoil->RayleighTimeStep() : 0.0;
@@ -224,6 +240,7 @@ void Simulation::BuildBodies()
             for (const char* q :
                  {"soil_fx", "soil_fy", "soil_fz", "soil_tx", "soil_ty", "soil_tz", "sinkage"})
                 mColumns.push_back("body_" + b.name + "_" + q);
+            if (!mSurfaceMap.Empty()) mColumns.push_back("body_" + b.name + "_local_sinkage");
             if (b.wheelRadius > 0) mColumns.push_back("body_" + b.name + "_slip");
         }
     }
@@ -272,6 +289,13 @@ void Simulation::SampleBodies(std::vector<Real>& row) const
         total += f.z();
         row.insert(row.end(),
                    {f.x(), f.y(), f.z(), tq.x(), tq.y(), tq.z(), mSurface - mCoupling->LowestPoint(c)});
+        if (!mSurfaceMap.Empty())
+        {
+            // Against the soil's own settled height under the body (NaN off the bed's surface map).
+            const Vec3 low = mCoupling->LowestVertex(c);
+            const Real local = mSurfaceMap.MeanAround(low.x(), low.y(), mLocalRadius) - mSurfaceMapMean;
+            row.push_back(mSurface + local - low.z());
+        }
         if (mScene.bodies[k].wheelRadius > 0)
         {
             // Slip from the wheel's own motion: 1 - v_forward / (omega r), forward = axle x up.

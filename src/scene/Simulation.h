@@ -5,6 +5,7 @@
 #include "coupling/BodyCoupling.h"
 #include "coupling/JointDriver.h"
 #include "coupling/WheelRig.h"
+#include "granular/SurfaceMap.h"
 #include "granular/World.h"
 #include "io/BedFile.h"
 #include "io/ResultFile.h"
@@ -85,6 +86,10 @@ private:
     std::vector<BodyHandle> mJointA, mJointB;
     Real mSurface = 0, mRayleigh = 0;
     std::optional<TrackSurface> mTrack;
+    // Vehicle scenes on a bed: the bed's surface as placed, for each body's local sinkage, read as
+    // the mean over mLocalRadius (m) about its lowest vertex against the map's mean (m).
+    SurfaceMap mSurfaceMap;
+    Real mLocalRadius = 0, mSurfaceMapMean = 0;
 };
 
 } // namespace grit
