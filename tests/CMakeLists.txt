@@ -78,6 +78,7 @@ add_test(NAME tools.window_halves COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURC
 add_test(NAME tools.run_in COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_run_in.py)
 add_test(NAME tools.sweep_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sweep_run.py)
 add_test(NAME tools.track_sinkage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_track_sinkage.py)
+add_test(NAME tools.plot_vehicle COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_vehicle.py)
 # Mutated scene files: every one is accepted or refused as bad input naming a scene file, never a
 # crash; the same given as --set overrides; and a few mutations of two small scenes are run as well.
 add_test(NAME tools.fuzz_scenes
