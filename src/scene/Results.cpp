@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace grit
@@ -30,16 +31,30 @@ std::vector<std::size_t> WindowRows(const Table& t, const std::string& by, Real 
     return rows;
 }
 
-void MeanStd(const Table& t, int c, const std::vector<std::size_t>& rows, Real& mean, Real& std)
+// Mean and standard deviation over the rows' finite values (a body's local sinkage is NaN while it
+// is off the bed); `samples` receives how many there were (none: NaN). All finite: the plain sums,
+// in row order.
+void MeanStd(const Table& t, int c, const std::vector<std::size_t>& rows, Real& mean, Real& std,
+             std::size_t& samples)
 {
     mean = 0;
+    samples = 0;
     for (std::size_t r : rows)
-        mean += t.rows[r][c];
-    mean /= Real(std::max<std::size_t>(1, rows.size()));
+        if (std::isfinite(t.rows[r][c]))
+        {
+            mean += t.rows[r][c];
+            ++samples;
+        }
+    if (samples == 0)
+    {
+        mean = std = std::numeric_limits<Real>::quiet_NaN(); // nothing to average
+        return;
+    }
+    mean /= Real(samples);
     Real var = 0;
     for (std::size_t r : rows)
-        var += (t.rows[r][c] - mean) * (t.rows[r][c] - mean);
-    std = std::sqrt(var / Real(std::max<std::size_t>(1, rows.size())));
+        if (std::isfinite(t.rows[r][c])) var += (t.rows[r][c] - mean) * (t.rows[r][c] - mean);
+    std = std::sqrt(var / Real(samples));
 }
 
 std::string WindowText(const std::string& by, Real lo, Real hi)
@@ -60,13 +75,24 @@ std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string&
     std::vector<std::string> quantities = {"kinetic_energy", "contacts"};
     if (s.wheel)
         quantities = {"net_traction", "gross_traction", "vertical_force", "sinkage", "slip", "motor_torque"};
+    else
+    {
+        // A vehicle: what each soil-coupled body meets (its soil loads, sinkages and slip), then the
+        // soil's share of the weight.
+        for (const BodySpec& b : s.bodies)
+            if (!b.soilMaterial.empty())
+                for (const char* q : {"soil_fx", "soil_fz", "sinkage", "local_sinkage", "slip"})
+                    quantities.push_back("body_" + b.name + "_" + q);
+        if (!s.bodies.empty()) quantities.push_back("soil_fz_total");
+    }
     std::vector<SummaryEntry> out;
     for (const auto& q : quantities)
     {
+        const int c = t.Column(q);
+        if (c < 0) continue; // a column this run does not have (no bed: no local sinkage)
         SummaryEntry e;
         e.quantity = q;
-        e.samples = rows.size();
-        MeanStd(t, t.Column(q), rows, e.mean, e.std);
+        MeanStd(t, c, rows, e.mean, e.std, e.samples);
         out.push_back(e);
         // The offset is one number for the whole run, so it shifts the mean and leaves the
         // deviation over the window as it is.
@@ -141,8 +167,11 @@ std::vector<ExpectResult> Evaluate(const Scene& s, const Table& table)
         else
         {
             Real mean = 0, std = 0;
-            MeanStd(t, c, rows, mean, std);
-            if (e.stat == "mean")
+            std::size_t finite = 0;
+            MeanStd(t, c, rows, mean, std, finite);
+            if ((e.stat == "mean" || e.stat == "std") && finite == 0)
+                r.problem = "no finite values inside the window";
+            else if (e.stat == "mean")
                 r.got = mean;
             else if (e.stat == "std")
                 r.got = std;
@@ -164,8 +193,8 @@ std::vector<ExpectResult> Evaluate(const Scene& s, const Table& table)
                     if (t.rows[k][c] != 0 && std::binary_search(rows.begin(), rows.end(), k))
                         r.got += t.rows[k][tc] - t.rows[k - 1][tc];
             }
-            r.pass =
-                std::abs(r.got - e.value) <= std::max(e.tolerance * std::abs(e.value), e.absoluteTolerance);
+            r.pass = r.problem.empty() &&
+                     std::abs(r.got - e.value) <= std::max(e.tolerance * std::abs(e.value), e.absoluteTolerance);
         }
         out.push_back(r);
     }

@@ -22,8 +22,11 @@ struct Table
 
 /// Means and standard deviations over the scene's summary window: the wheel measurements (net and
 /// gross traction, vertical force, sinkage, slip) when there is a wheel, else kinetic energy and
-/// contact count. `window` receives a description of the window. With the wheel's `track`, also
-/// `track_sinkage` (m): the sinkage's mean plus the track's offset, with the sinkage's deviation.
+/// contact count, and with bodies each soil-coupled body's soil_fx and soil_fz (N), sinkage and
+/// local_sinkage (m) and slip, and soil_fz_total (N). Each is over the window's finite values (a
+/// local sinkage is NaN off the bed), which its `samples` counts. `window` receives a description
+/// of the window. With the wheel's `track`, also `track_sinkage` (m): the sinkage's mean plus the
+/// track's offset, with the sinkage's deviation.
 std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string& window,
                                     const TrackSurface* track = nullptr);
 

@@ -4,6 +4,7 @@
 // force from every sphere of the bed.
 #include "SceneFiles.h"
 #include "scene/BedFactory.h"
+#include "scene/Results.h"
 #include "scene/Simulation.h"
 
 #include <catch2/catch.hpp>
@@ -107,4 +108,77 @@ TEST_CASE("A vehicle body's local sinkage reads the bed's own surface under its 
     const int fl = Column(off, "body_wheel_fl_local_sinkage");
     REQUIRE(fl >= 0);
     CHECK(std::isnan(row[std::size_t(fl)]));
+}
+
+TEST_CASE("A vehicle's summary averages each wheel's soil loads, sinkages and slip over their finite values",
+          "[scene][vehicle][surface]")
+{
+    // Four records, three in the time window; the local sinkage is NaN in the first of those (off
+    // the bed), so its mean and spread are over the last two.
+    Scene s =
+        LoadScene(GRIT_SOURCE_DIR "/tests/scenes/rover_rest_patch.yaml",
+                  {std::string("variables.bed_dir=") + GRIT_TEST_BED_DIR, "output.summary={time: [1, 3]}"});
+    Table t;
+    t.columns = {"time",
+                 "kinetic_energy",
+                 "contacts",
+                 "body_wheel_fl_soil_fz",
+                 "body_wheel_fl_sinkage",
+                 "body_wheel_fl_local_sinkage",
+                 "soil_fz_total"};
+    const Real nan = std::nan("");
+    t.rows = {{0, 1, 0, 0, 0.05, nan, 0},
+              {1, 1, 0, 40, 0.01, nan, 200},
+              {2, 1, 0, 50, 0.02, 0.015, 250},
+              {3, 1, 0, 60, 0.03, 0.025, 300}};
+    std::string window;
+    const std::vector<SummaryEntry> e = Summarize(s, t, window);
+    auto find = [&](const std::string& q) -> const SummaryEntry*
+    {
+        for (const auto& entry : e)
+            if (entry.quantity == q) return &entry;
+        return nullptr;
+    };
+    CHECK(window == "time in [1, 3] s");
+    const SummaryEntry *fz = find("body_wheel_fl_soil_fz"), *sink = find("body_wheel_fl_sinkage"),
+                       *local = find("body_wheel_fl_local_sinkage"), *total = find("soil_fz_total");
+    REQUIRE(fz);
+    REQUIRE(sink);
+    REQUIRE(local);
+    REQUIRE(total);
+    CHECK(fz->mean == Approx(50));
+    CHECK(fz->std == Approx(std::sqrt(200.0 / 3)));
+    CHECK(fz->samples == 3);
+    CHECK(sink->mean == Approx(0.02));
+    CHECK(local->mean == Approx(0.02));
+    CHECK(local->std == Approx(0.005));
+    CHECK(local->samples == 2);
+    CHECK(total->mean == Approx(250));
+    // Columns this table lacks (another wheel, a slip) are left out, not read.
+    CHECK(find("body_wheel_fr_soil_fz") == nullptr);
+    CHECK(find("body_wheel_fl_slip") == nullptr);
+    CHECK(find("kinetic_energy") != nullptr);
+
+    // An expectation on the mean of nothing but NaN (the wheel off the bed) cannot pass, whatever
+    // its tolerance; one on the window's finite part is read like the summary.
+    ExpectSpec off;
+    off.name = "off the bed";
+    off.quantity = "body_wheel_fl_local_sinkage";
+    off.stat = "mean";
+    off.windowBy = "time";
+    off.windowLo = 0;
+    off.windowHi = 1;
+    off.value = 0;
+    off.absoluteTolerance = 1;
+    ExpectSpec on = off;
+    on.windowLo = 1;
+    on.windowHi = 3;
+    on.value = 0.02;
+    on.absoluteTolerance = 1e-12;
+    s.expects = {off, on};
+    const std::vector<ExpectResult> r = Evaluate(s, t);
+    REQUIRE(r.size() == 2);
+    CHECK_FALSE(r[0].pass);
+    CHECK(r[0].problem == "no finite values inside the window");
+    CHECK(r[1].pass);
 }
