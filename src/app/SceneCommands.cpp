@@ -9,6 +9,7 @@
 #include "scene/SceneBuild.h"
 #include "scene/Track.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -319,15 +320,22 @@ int InfoMain(int argc, char** argv)
                                nullptr);
                            H5G_info_t gi;
                            H5Gget_info(g.Id(), &gi);
+                           std::vector<std::string> names;
+                           int width = 16; // the longest name sets the column (a vehicle's are long)
                            for (hsize_t k = 0; k < gi.nlinks; ++k)
                            {
                                char name[256] = {0};
                                H5Lget_name_by_idx(g.Id(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name,
                                                   sizeof name, H5P_DEFAULT);
+                               names.push_back(name);
+                               width = std::max(width, int(names.back().size()));
+                           }
+                           for (const std::string& name : names)
+                           {
                                h5::Handle q = h5::OpenGroup(g.Id(), name);
-                               std::printf("  %-16s mean %14.6g  std %12.6g  (%lld samples)\n", name,
-                                           h5::GetAttrReal(q.Id(), "mean"), h5::GetAttrReal(q.Id(), "std"),
-                                           h5::GetAttrInt(q.Id(), "samples"));
+                               std::printf("  %-*s mean %14.6g  std %12.6g  (%lld samples)\n", width,
+                                           name.c_str(), h5::GetAttrReal(q.Id(), "mean"),
+                                           h5::GetAttrReal(q.Id(), "std"), h5::GetAttrInt(q.Id(), "samples"));
                            }
                        }
                        else if (h5::Exists(root, "timeseries"))
