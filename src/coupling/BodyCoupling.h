@@ -35,8 +35,6 @@ public:
     /// Soil force (N) and torque about the COM (N m) on coupled body k from the last soil step.
     const Vec3& Force(std::size_t k) const { return mBodies[k].force; }
     const Vec3& Torque(std::size_t k) const { return mBodies[k].torque; }
-    /// The lowest point of body k's mesh now (world z, m).
-    Real LowestPoint(std::size_t k) const { return LowestVertex(k).z(); }
     /// The vertex of body k's mesh with the lowest world z now (the first of equals), world frame, m.
     Vec3 LowestVertex(std::size_t k) const;
     /// Mesh poses and last loads, for checkpoints.

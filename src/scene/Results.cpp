@@ -193,8 +193,8 @@ std::vector<ExpectResult> Evaluate(const Scene& s, const Table& table)
                     if (t.rows[k][c] != 0 && std::binary_search(rows.begin(), rows.end(), k))
                         r.got += t.rows[k][tc] - t.rows[k - 1][tc];
             }
-            r.pass = r.problem.empty() &&
-                     std::abs(r.got - e.value) <= std::max(e.tolerance * std::abs(e.value), e.absoluteTolerance);
+            r.pass = r.problem.empty() && std::abs(r.got - e.value) <=
+                                              std::max(e.tolerance * std::abs(e.value), e.absoluteTolerance);
         }
         out.push_back(r);
     }

@@ -64,10 +64,8 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
             // track, the envelope enters only as a departure from its own mean over the bin: the
             // envelope sits lower than the column tops of the bed's surface height (it dips between
             // grains), and the local sinkage is to be the mean-surface sinkage of a level bed.
-            const Vec3 margin = BedSurfaceMargin(*mScene.bed);
-            const Vec3 lo(mScene.bed->lo.x() + margin.x(), mScene.bed->lo.y() + margin.y(),
-                          mScene.bed->lo.z()),
-                hi(mScene.bed->hi.x() - margin.x(), mScene.bed->hi.y() - margin.y(), mScene.bed->hi.z());
+            const Vec3 margin = BedSurfaceMargin(*mScene.bed); // x and y only
+            const Vec3 lo = mScene.bed->lo + margin, hi = mScene.bed->hi - margin;
             mSurfaceMap = SurfaceMap(P, lo, hi, kTrackGridSpacing);
             mLocalRadius = 2 * *std::max_element(P.sphereRadius.begin(), P.sphereRadius.end());
             mSurfaceMapMean = mSurfaceMap.Mean();
@@ -287,12 +285,11 @@ void Simulation::SampleBodies(std::vector<Real>& row) const
         const std::size_t c = std::size_t(mCoupled[k]);
         const Vec3 &f = mCoupling->Force(c), &tq = mCoupling->Torque(c);
         total += f.z();
-        row.insert(row.end(),
-                   {f.x(), f.y(), f.z(), tq.x(), tq.y(), tq.z(), mSurface - mCoupling->LowestPoint(c)});
+        const Vec3 low = mCoupling->LowestVertex(c);
+        row.insert(row.end(), {f.x(), f.y(), f.z(), tq.x(), tq.y(), tq.z(), mSurface - low.z()});
         if (!mSurfaceMap.Empty())
         {
             // Against the soil's own settled height under the body (NaN off the bed's surface map).
-            const Vec3 low = mCoupling->LowestVertex(c);
             const Real local = mSurfaceMap.MeanAround(low.x(), low.y(), mLocalRadius) - mSurfaceMapMean;
             row.push_back(mSurface + local - low.z());
         }

@@ -17,8 +17,8 @@ TrackSurface MeasureTrack(const Scene& s, const ParticleStore& p)
     const BedSpec& b = *s.bed;
     const Vec3 margin = BedSurfaceMargin(b);
     TrackSurface t;
-    t.binLo = Vec3(b.lo.x() + margin.x(), b.lo.y() + margin.y(), b.lo.z());
-    t.binHi = Vec3(b.hi.x() - margin.x(), b.hi.y() - margin.y(), b.hi.z());
+    t.binLo = b.lo + margin; // the margin is in x and y only
+    t.binHi = b.hi - margin;
     // The strip is what the wheel rolls over while it is measured, kept to the bin's measured part: the
     // sinkage averaged over a wheel_x window is that of the wheel over those x. A time window says nothing of
     // where the wheel is, so the whole bin's length stands in.

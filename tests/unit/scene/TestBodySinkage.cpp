@@ -72,9 +72,9 @@ TEST_CASE("A vehicle body's local sinkage reads the bed's own surface under its 
         rmax = std::max(rmax, r);
     const BedSpec& bed = *sim.GetScene().bed;
     const Vec3 margin = BedSurfaceMargin(bed);
-    const Vec3 lo(bed.lo.x() + margin.x(), bed.lo.y() + margin.y(), bed.lo.z());
+    const Vec3 lo = bed.lo + margin;
     // The envelope's mean over the whole map: every point of it, the same brute force.
-    const Vec3 hi(bed.hi.x() - margin.x(), bed.hi.y() - margin.y(), bed.hi.z());
+    const Vec3 hi = bed.hi - margin;
     const Real mapMean = EnvelopeAround(P, lo, hi, kTrackGridSpacing, 0.5 * (lo.x() + hi.x()),
                                         0.5 * (lo.y() + hi.y()), (hi - lo).head<2>().norm());
     int checked = 0;
