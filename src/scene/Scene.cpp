@@ -1,6 +1,7 @@
 #include "scene/Scene.h"
 
 #include "core/Error.h"
+#include "core/Log.h"
 #include "scene/SceneBuild.h"
 #include "scene/SceneReader.h"
 
@@ -14,6 +15,20 @@ namespace grit
 
 namespace
 {
+// A value of the right form but far outside what its quantity takes in any physical scene (a slipped
+// unit, a mistyped exponent) is accepted, since a user may mean it, with a warning naming where it
+// was written. `at` is the node the value came from; `typical` says what values of it look like.
+void Plausible(Scene& s, const SceneNode* at, const std::string& key, Real v, Real lo, Real hi,
+               const std::string& unit, const std::string& typical)
+{
+    if (v >= lo && v <= hi) return;
+    std::ostringstream m;
+    m << (at ? at->Where() : s.file) << ": " << key << " = " << v << (unit.empty() ? "" : " " + unit)
+      << " lies outside [" << lo << ", " << hi << "]" << (unit.empty() ? "" : " " + unit) << " (" << typical
+      << "); accepted, but check its value and unit (SI throughout)";
+    s.warnings.push_back(m.str());
+}
+
 void ReadMaterials(const SceneReader& root, Scene& s)
 {
     for (const auto& [name, r] : root.NamedMaps("materials"))
@@ -26,6 +41,11 @@ void ReadMaterials(const SceneReader& root, Scene& s)
             m.youngsModulus = r.Number("youngs_modulus", Range::Positive(), "Pa");
             m.poissonRatio = r.Number("poisson_ratio", {0, 0.5, false, true}, "");
             m.density = r.Number("density", Range::Positive(), "kg/m^3");
+            Plausible(s, r.Node().Find("youngs_modulus"), r.Child("youngs_modulus"), m.youngsModulus, 1e3,
+                      1e13, "Pa", "solids run from soft gels, about 1e4 Pa, to diamond, 1.2e12 Pa");
+            Plausible(
+                s, r.Node().Find("density"), r.Child("density"), m.density, 1, 1e9, "kg/m^3",
+                "solids run from about 100 to 22 600 kg/m^3, and density scaling goes some decades higher");
         }
         else
         {
@@ -70,10 +90,19 @@ void ReadPairs(const SceneReader& root, Scene& s)
         p.props.staticFriction = r.Number("static_friction", Range::NonNegative(), "");
         p.props.rollingFriction = r.Number("rolling_friction", Range::NonNegative(), "");
         p.props.surfaceEnergy = r.Number("surface_energy", Range::NonNegative(), "J/m^2", 0.0);
+        for (const auto& [key, v] : {std::pair<const char*, Real>{"static_friction", p.props.staticFriction},
+                                     {"rolling_friction", p.props.rollingFriction}})
+            Plausible(s, r.Node().Find(key), r.Child(key), v, 0, 10, "",
+                      "friction coefficients of granular contacts lie between 0 and about 1");
+        Plausible(s, r.Node().Find("surface_energy"), r.Child("surface_energy"), p.props.surfaceEnergy, 0,
+                  1e3, "J/m^2", "JKR surface energies of soils and powders are up to some tens of J/m^2");
         r.Finish();
         s.pairs.push_back(p);
     }
 }
+
+constexpr const char* kRadiusTypical =
+    "DEM spheres run from powders, about 1e-6 m, to boulders about two metres across";
 
 void ReadTemplates(const SceneReader& root, Scene& s)
 {
@@ -86,6 +115,7 @@ void ReadTemplates(const SceneReader& root, Scene& s)
             const SceneReader c = r.Map("chain");
             const int n = int(c.Integer("count", 1, 64));
             const Real radius = c.Number("radius", Range::Positive(), "m");
+            Plausible(s, c.Node().Find("radius"), c.Child("radius"), radius, 1e-7, 1, "m", kRadiusTypical);
             const Real overlap = c.Number("overlap", {0, 2, false, true}, "fraction of the radius");
             c.Finish();
             const ClumpTemplate chain = MakeSphereChainTemplate(name, n, radius, overlap);
@@ -121,6 +151,7 @@ void ReadTemplates(const SceneReader& root, Scene& s)
                     Require(ok, DescribeAt(item.seq[q], path + "." + std::to_string(q),
                                            q < 3 ? "a finite coordinate (m)" : "a positive radius (m)"));
                 }
+                Plausible(s, &item.seq[3], path + ".3", v[3], 1e-7, 1, "m", kRadiusTypical);
                 t.spheres.push_back({Vec3(v[0], v[1], v[2]), v[3]});
             }
         }
@@ -521,6 +552,8 @@ Scene ReadScene(const SceneNode& tree, const std::string& file)
                    "format version " + std::to_string(kSceneFormatVersion) + " (this grit reads no other)");
     root.Has("variables");
     s.gravity = root.Vector("gravity", "m/s^2", Vec3(0, 0, -9.81));
+    Plausible(s, root.Node().Find("gravity"), "|gravity|", s.gravity.stableNorm(), 0, 1e4, "m/s^2",
+              "9.81 m/s^2 on Earth, 1.62 on the Moon, a geotechnical centrifuge some hundreds of g");
     if (root.Has("periodic"))
     {
         const SceneReader p = root.Map("periodic");
@@ -575,6 +608,8 @@ Scene LoadScene(const std::string& path, const std::vector<std::string>& overrid
     SubstituteVariables(tree);
     Scene s = ReadScene(tree, path);
     ValidatePlugins(s);
+    for (const std::string& w : s.warnings)
+        Log(LogLevel::Warning, w);
     return s;
 }
 

@@ -162,6 +162,9 @@ struct Scene
 {
     std::string file;         ///< the scene file as given
     std::string resolvedText; ///< the resolved tree as YAML (includes, overrides, variables applied)
+    /// Values accepted but far outside what their quantity takes physically ("file:line:col: key =
+    /// value lies outside [lo, hi] ..."); LoadScene logs each as a warning.
+    std::vector<std::string> warnings;
     Vec3 gravity = Vec3(0, 0, -9.81);
     std::vector<bool> periodic = {false, false, false};
     Vec3 periodicLo = Vec3::Zero(), periodicHi = Vec3::Zero();

@@ -85,6 +85,13 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
     }
     else
         mSoil->SetTimeStepFraction(mScene.solver.rayleighFraction);
+    // A run of more than 1e10 steps would take days even at this engine's best (some 1e5 steps/s
+    // for a small scene): most likely a time step or an end time typed in the wrong unit.
+    const Real steps = mScene.solver.endTime / mSoil->TimeStep();
+    if (!mScene.solver.endWheelX && steps > 1e10)
+        Log(LogLevel::Warning, mScene.file, ": solver.end_time = ", mScene.solver.endTime,
+            " s at a time step of ", mSoil->TimeStep(), " s is ", steps,
+            " steps; check both values and their units (s)");
 
     mColumns = {"time", "kinetic_energy", "contacts"};
     for (std::size_t i = 0; i < mScene.particles.size(); ++i)

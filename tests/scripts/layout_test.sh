@@ -46,3 +46,10 @@ set -e
   { echo "a blown-up run: rc $rc, '$msg'"; exit 1; }
 /usr/bin/python3 -c "import h5py, sys; s = h5py.File(sys.argv[1]).attrs['status']; s = s.decode() if isinstance(s, bytes) else s; sys.exit(0 if s.startswith('failed: ') else 1)" "$work/blown/result.h5" ||
   { echo "a blown-up run's result does not say it failed"; exit 1; }
+
+# A run of more than 1e10 steps (a time step in the wrong unit) warns at its start, naming both keys.
+set +e
+msg=$(timeout -s TERM 3 "$grit" run "$src/tests/scenes/jkr_pull_off.yaml" -o "$work/long" --quiet --set solver.time_step=1e-15 2>&1)
+set -e
+[[ "$msg" == *"jkr_pull_off.yaml: solver.end_time = 0.006 s at a time step of 1e-15 s is 6e+12 steps"* ]] ||
+  { echo "no warning for a run of 6e12 steps: '$msg'"; exit 1; }

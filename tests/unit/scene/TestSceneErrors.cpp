@@ -168,3 +168,59 @@ TEST_CASE("Includes merge maps and --set overrides win", "[scene]")
     WriteText(dir, "b.yaml", "include: a.yaml\n");
     CHECK_THROWS_WITH(LoadScene((dir / "a.yaml").string()), Catch::Contains("include cycle"));
 }
+
+TEST_CASE("Values of the right form but unlike any physical one are accepted with a warning naming them",
+          "[scene][plausible]")
+{
+    const auto dir = ScratchDir("plausible");
+    const std::string file = WriteText(dir, "scene.yaml", kMinimalScene);
+    CHECK(LoadScene(file).warnings.empty());
+    // A radius and a modulus in the wrong unit, friction and gravity mistyped: each named by line.
+    const Scene s =
+        LoadScene(file, {"templates.ball.spheres=[[0, 0, 0, 12.5]]", "materials.sand.youngs_modulus=25",
+                         "pairs.1.static_friction=50", "gravity=[0, 0, -9.81e5]"});
+    REQUIRE(s.warnings.size() == 4);
+    auto warned = [&](const std::string& what)
+    {
+        for (const std::string& w : s.warnings)
+            if (w.find(what) != std::string::npos) return true;
+        return false;
+    };
+    CHECK(warned(
+        "--set templates.ball.spheres:1:12: templates.ball.spheres.0.3 = 12.5 m lies outside [1e-07, 1] m"));
+    CHECK(warned("materials.sand.youngs_modulus = 25 Pa lies outside [1000, 1e+13] Pa"));
+    CHECK(warned("pairs.1.static_friction = 50 lies outside [0, 10]"));
+    CHECK(warned("|gravity| = 981000 m/s^2 lies outside [0, 10000] m/s^2"));
+    // The same values from a file name the file's line.
+    const std::string chain = WriteText(dir, "chain.yaml",
+                                        Variant("ball: {spheres: [[0, 0, 0, 0.01]]}",
+                                                "ball: {chain: {count: 2, radius: 1.0e-9, overlap: 0.5}}"));
+    const Scene c = LoadScene(chain);
+    REQUIRE(c.warnings.size() == 1);
+    CHECK_THAT(c.warnings[0],
+               Catch::StartsWith(chain + ":") && Catch::Contains("templates.ball.chain.radius = 1e-09 m"));
+}
+
+TEST_CASE("No scene of the project has an implausible value", "[scene][plausible]")
+{
+    std::size_t read = 0;
+    for (const char* folder : {"/scenes", "/scenes/paper", "/scenes/reduced", "/scenes/vehicle",
+                               "/scenes/checks", "/tests/scenes", "/tests/data"})
+        for (const auto& e : std::filesystem::directory_iterator(std::string(GRIT_SOURCE_DIR) + folder))
+        {
+            if (e.path().extension() != ".yaml") continue;
+            INFO(e.path().string());
+            Scene s;
+            try
+            {
+                s = LoadScene(e.path().string());
+            }
+            catch (const GritError&)
+            {
+                continue; // a fragment meant for include (it fails on its own), not a scene
+            }
+            CHECK(s.warnings.empty());
+            ++read;
+        }
+    CHECK(read >= 17); // 19 files at the time of writing, two of them include fragments
+}
