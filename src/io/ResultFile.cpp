@@ -83,7 +83,8 @@ ResultFile::ResultFile(const std::string& path, const std::vector<std::string>& 
     for (const auto& c : columns)
     {
         Require(h5::Exists(ts.Id(), c), "result '", path, "': no timeseries column '", c,
-                "' (was it written by the same scene?)");
+                "' (written by another scene, or by a grit from before that column: run the case again "
+                "from the start, without --resume)");
         Require(h5::Length(ts.Id(), c) >= records, "result '", path, "': column '", c,
                 "' has fewer than the ", records, " records the checkpoint expects");
         h5::Truncate(ts.Id(), c, records);

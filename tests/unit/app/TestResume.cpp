@@ -218,6 +218,22 @@ TEST_CASE("A checkpoint of another format is refused by name, not by a size", "[
                                            Catch::Contains("written by an older grit"));
 }
 
+TEST_CASE("A resume whose result lacks a column this grit writes is refused, naming the column",
+          "[app][checkpoint]")
+{
+    // As a result written by a grit from before a column (a vehicle's local sinkage) looks.
+    const auto dir = ScratchDir("resume-column");
+    RunOutcome r;
+    const RunOptions again = StoppedRun(WriteText(dir, "s.yaml", kMinimalScene), dir, 10, {}, r);
+    {
+        h5::File f(r.resultPath, h5::Mode::ReadWrite);
+        h5::Handle ts = h5::OpenGroup(f.Id(), "timeseries");
+        h5::Delete(ts.Id(), "particle0_vz");
+    }
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("no timeseries column 'particle0_vz'") &&
+                                           Catch::Contains("run the case again from the start"));
+}
+
 TEST_CASE("A damaged checkpoint is refused naming the file and the dataset, and never read past",
           "[app][checkpoint]")
 {
