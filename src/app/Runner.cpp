@@ -266,10 +266,13 @@ RunOutcome RunScene(const RunOptions& opt)
         result->Flush();
         const std::string kept = "; the result file " + result->Path() + " keeps its " +
                                  std::to_string(result->Records()) + " records" + where;
-        if (dynamic_cast<const NumericalFailure*>(&e))
-            throw NumericalFailure(scene.file + ": " + e.what() + kept);
-        if (dynamic_cast<const GritError*>(&e)) throw GritError(e.what() + kept);
-        throw std::runtime_error(e.what() + kept);
+        // Whatever failed part way, the message names the scene (the engine and the plugins do not
+        // know it), unless it already does.
+        const std::string what = e.what();
+        const std::string message = (what.rfind(scene.file, 0) == 0 ? what : scene.file + ": " + what) + kept;
+        if (dynamic_cast<const NumericalFailure*>(&e)) throw NumericalFailure(message);
+        if (dynamic_cast<const GritError*>(&e)) throw GritError(message);
+        throw std::runtime_error(message);
     }
     progress.Done();
     if (sim.StepCount() % every != 0)

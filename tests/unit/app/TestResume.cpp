@@ -218,6 +218,25 @@ TEST_CASE("A checkpoint of another format is refused by name, not by a size", "[
                                            Catch::Contains("written by an older grit"));
 }
 
+TEST_CASE("An input error found part way through a run names the scene and keeps the rows",
+          "[app][checkpoint]")
+{
+    // No sand-steel pair: the engine finds it missing only when the sphere meets the floor.
+    const auto dir = ScratchDir("mid-run-input");
+    RunOptions o;
+    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
+    o.overrides = {
+        "pairs=[{materials: [sand, sand], restitution: 0.5, static_friction: 0.5, rolling_friction: 0}]"};
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    CHECK_THROWS_AS(RunScene(o), GritError);
+    CHECK_THROWS_WITH(RunScene(o),
+                      Catch::StartsWith(o.scene + ": no interaction defined for material pair") &&
+                          Catch::Contains("keeps its 1 records"));
+    h5::File f((dir / "out" / "result.h5").string(), h5::Mode::ReadOnly);
+    CHECK_THAT(h5::GetAttrString(f.Id(), "status"), Catch::StartsWith("failed: no interaction defined"));
+}
+
 TEST_CASE("A resume whose result lacks a column this grit writes is refused, naming the column",
           "[app][checkpoint]")
 {

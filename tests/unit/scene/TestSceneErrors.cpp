@@ -224,3 +224,15 @@ TEST_CASE("No scene of the project has an implausible value", "[scene][plausible
         }
     CHECK(read >= 17); // 19 files at the time of writing, two of them include fragments
 }
+
+TEST_CASE("A plane's normal too large to take the norm of is read by its direction", "[scene]")
+{
+    const auto dir = ScratchDir("huge-normal");
+    const std::string file = WriteText(dir, "scene.yaml", kMinimalScene);
+    const Scene s = LoadScene(file, {"walls.0.normal=[0, 1e300, 1e300]"});
+    REQUIRE(s.walls.size() == 1);
+    CHECK(s.walls[0].normal.allFinite());
+    CHECK(s.walls[0].normal.normalized().isApprox(Vec3(0, 1, 1).normalized(), 1e-15));
+    CHECK_THAT(ErrorOf(kMinimalScene, {"walls.0.normal=[0, 0, 1e-300]"}),
+               Catch::Contains("a non-zero normal vector"));
+}
