@@ -240,9 +240,8 @@ void ReadWalls(const SceneReader& root, Scene& s)
             w.point = r.Vector("point", "m");
             w.normal = r.Vector("normal", "unit vector");
             // A huge vector's norm overflows: bring it to order one first, as its direction is all
-            // that counts (the normal's of other sizes are used as given).
-            const Real big = w.normal.cwiseAbs().maxCoeff();
-            if (!std::isfinite(w.normal.norm())) w.normal /= big;
+            // that counts (normals of other sizes are used as given, so their bits stay).
+            if (!std::isfinite(w.normal.norm())) w.normal /= w.normal.cwiseAbs().maxCoeff();
             if (w.normal.norm() < 1e-12) r.Error("normal", "a non-zero normal vector");
         }
         else if (w.type == "box")
