@@ -5,6 +5,7 @@
 #include "scene/SceneBuild.h"
 #include "scene/SceneReader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -544,6 +545,45 @@ void ReadExpects(const SceneReader& root, Scene& s)
 }
 } // namespace
 
+namespace
+{
+// Every pair of materials that can meet needs its interaction: each particle material with every
+// particle material and with the material of every wall, the bin, the wheel and each soil-coupled
+// body (as LIGGGHTS and EDEM require). Checked here, as the engine finds a missing one only at the
+// first contact of the pair, part way through a run.
+void RequirePairs(const Scene& s)
+{
+    std::vector<std::pair<std::string, std::string>> grains, solids; // material, the key using it
+    auto use = [](auto& list, const std::string& material, const std::string& key)
+    {
+        for (const auto& [m, k] : list)
+            if (m == material) return;
+        list.emplace_back(material, key);
+    };
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+        use(grains, s.particles[i].material, "particles." + std::to_string(i) + ".material");
+    if (s.bed) use(grains, s.bed->material, "bed.material");
+    solids = grains;
+    for (std::size_t k = 0; k < s.walls.size(); ++k)
+        use(solids, s.walls[k].material, "walls." + std::to_string(k) + ".material");
+    if (s.bed) use(solids, s.bed->wallMaterial, "bed.wall_material");
+    if (s.wheel) use(solids, s.wheel->material, "wheel.material");
+    for (std::size_t k = 0; k < s.bodies.size(); ++k)
+        if (!s.bodies[k].soilMaterial.empty())
+            use(solids, s.bodies[k].soilMaterial, "bodies." + std::to_string(k) + ".soil_material");
+    for (const auto& [a, ka] : grains)
+        for (const auto& [b, kb] : solids)
+        {
+            const bool found = std::any_of(s.pairs.begin(), s.pairs.end(),
+                                           [&](const PairSpec& p)
+                                           { return (p.a == a && p.b == b) || (p.a == b && p.b == a); });
+            Require(found, s.file, ": pairs: no entry for materials '", a, "' (", ka, ") and '", b, "' (", kb,
+                    "), which can meet; add {materials: [", a, ", ", b,
+                    "], restitution: ..., static_friction: ..., rolling_friction: ...}");
+        }
+}
+} // namespace
+
 Scene ReadScene(const SceneNode& tree, const std::string& file)
 {
     Scene s;
@@ -599,6 +639,7 @@ Scene ReadScene(const SceneNode& tree, const std::string& file)
     root.Finish();
     if (s.particles.empty() && !s.bed && s.bodies.empty())
         root.Error("particles", "'particles', a 'bed' or 'bodies' (a scene needs something to move)");
+    RequirePairs(s);
     s.resolvedText = EmitScene(tree);
     return s;
 }

@@ -221,20 +221,20 @@ TEST_CASE("A checkpoint of another format is refused by name, not by a size", "[
 TEST_CASE("An input error found part way through a run names the scene and keeps the rows",
           "[app][checkpoint]")
 {
-    // No sand-steel pair: the engine finds it missing only when the sphere meets the floor.
+    // A driver's omega of 1e300 rad/s passes its plugin's checks (positive, finite); the wheel's
+    // mesh is refused once its pose is no longer finite, in the first step.
     const auto dir = ScratchDir("mid-run-input");
     RunOptions o;
-    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
-    o.overrides = {
-        "pairs=[{materials: [sand, sand], restitution: 0.5, static_friction: 0.5, rolling_friction: 0}]"};
+    o.scene = GRIT_SOURCE_DIR "/tests/data/tiny_rig.yaml";
+    o.overrides = {"variables.bed_dir=" + (dir / "beds").string(), "wheel.driver.settings.omega=1e300"};
     o.outDir = (dir / "out").string();
     o.progress = false;
     CHECK_THROWS_AS(RunScene(o), GritError);
     CHECK_THROWS_WITH(RunScene(o),
-                      Catch::StartsWith(o.scene + ": no interaction defined for material pair") &&
+                      Catch::StartsWith(o.scene + ": mesh wall: pose and velocities must be finite") &&
                           Catch::Contains("keeps its 1 records"));
     h5::File f((dir / "out" / "result.h5").string(), h5::Mode::ReadOnly);
-    CHECK_THAT(h5::GetAttrString(f.Id(), "status"), Catch::StartsWith("failed: no interaction defined"));
+    CHECK_THAT(h5::GetAttrString(f.Id(), "status"), Catch::StartsWith("failed: mesh wall"));
 }
 
 TEST_CASE("A resume whose result lacks a column this grit writes is refused, naming the column",

@@ -236,3 +236,20 @@ TEST_CASE("A plane's normal too large to take the norm of is read by its directi
     CHECK_THAT(ErrorOf(kMinimalScene, {"walls.0.normal=[0, 0, 1e-300]"}),
                Catch::Contains("a non-zero normal vector"));
 }
+
+TEST_CASE("Every pair of materials that can meet needs its entry under pairs", "[scene]")
+{
+    // The minimal scene without its sand-steel pair: the sphere rests on a steel floor.
+    const std::string noWall =
+        Variant("  - {materials: [sand, steel], restitution: 0.5, static_friction: 0.5, "
+                "rolling_friction: 0.0}\n",
+                "");
+    CHECK_THAT(ErrorOf(noWall), Catch::Contains("scene.yaml: pairs: no entry for materials 'sand' "
+                                                "(particles.0.material) and 'steel' (walls.0.material)") &&
+                                    Catch::Contains("add {materials: [sand, steel]"));
+    // Materials nothing uses need no pairs: a third one, defined and unused, changes nothing.
+    const auto dir = ScratchDir("pairs-unused");
+    CHECK_NOTHROW(
+        LoadScene(WriteText(dir, "scene.yaml", kMinimalScene), {"materials.clay={youngs_modulus: 1e7, "
+                                                                "poisson_ratio: 0.3, density: 2000}"}));
+}
