@@ -208,22 +208,27 @@ int BedMain(int argc, char** argv)
 
 int CheckMain(int argc, char** argv)
 {
-    return Command(argc, argv, "check", kCheckHelp, false, "expected a scene file",
-                   [&](const Args& a)
-                   {
-                       for (const auto& file : a.positional)
-                       {
-                           const Scene s = LoadScene(file, a.overrides);
-                           ValidateMeshes(s);
-                           std::printf(
-                               "# %s: valid (%zu materials, %zu templates, %zu particles, %zu walls%s%s, %zu "
-                               "expectations)\n%s",
-                               file.c_str(), s.materials.size(), s.templates.size(), s.particles.size(),
-                               s.walls.size(), s.bed ? ", a bed" : "", s.wheel ? ", a wheel" : "",
-                               s.expects.size(), s.resolvedText.c_str());
-                       }
-                       return kExitOk;
-                   });
+    return Command(
+        argc, argv, "check", kCheckHelp, false, "expected a scene file",
+        [&](const Args& a)
+        {
+            for (const auto& file : a.positional)
+            {
+                const Scene s = LoadScene(file, a.overrides);
+                ValidateMeshes(s);
+                // Warnings went to stderr as the scene was read; the summary line counts them.
+                const std::string warned = s.warnings.empty()
+                                               ? std::string()
+                                               : "; " + std::to_string(s.warnings.size()) +
+                                                     (s.warnings.size() == 1 ? " warning" : " warnings");
+                std::printf("# %s: valid (%zu materials, %zu templates, %zu particles, %zu walls%s%s, %zu "
+                            "expectations%s)\n%s",
+                            file.c_str(), s.materials.size(), s.templates.size(), s.particles.size(),
+                            s.walls.size(), s.bed ? ", a bed" : "", s.wheel ? ", a wheel" : "",
+                            s.expects.size(), warned.c_str(), s.resolvedText.c_str());
+            }
+            return kExitOk;
+        });
 }
 
 int TrackMain(int argc, char** argv)

@@ -53,3 +53,7 @@ msg=$(timeout -s TERM 3 "$grit" run "$src/tests/scenes/jkr_pull_off.yaml" -o "$w
 set -e
 [[ "$msg" == *"jkr_pull_off.yaml: solver.end_time = 0.006 s at a time step of 1e-15 s is 6e+12 steps"* ]] ||
   { echo "no warning for a run of 6e12 steps: '$msg'"; exit 1; }
+
+# grit check counts the warnings it printed on its summary line.
+line=$("$grit" check "$src/tests/scenes/jkr_pull_off.yaml" --set pairs.0.static_friction=50 2>/dev/null | head -1)
+[[ "$line" == *"2 expectations; 1 warning)" ]] || { echo "grit check's summary line: '$line'"; exit 1; }
