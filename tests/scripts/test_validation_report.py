@@ -255,4 +255,71 @@ with open(os.path.join(d, "sweep_reduced.csv"), "w", newline="") as f:
 subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
 lines = {ln.split("*:")[0].strip("- *"): ln for ln in open(out).read().splitlines() if ln.startswith("- *")}
 check("**does not hold**" in lines["1301 and 1311 nearly identical (e^p insensitive)"], "1301 twice 1311 fails")
+# The further statements of Section 5, on a table with low (-0.059, 0.1) and high (0.4, 0.548) slips
+# and no uncertainties (no standard errors, no scatter between beds), so any difference decides.
+# Net traction (low, high), sinkage (low, high), gross traction (low, high) per material:
+#  - 1311 minus 1111: 10 N low, 50 N high, so the rise grows with slip;
+#  - at the top slips 1706 (157.5 N) is 5 % above 1311 (150 N) and 4.3 % above 1301 (151 N);
+#  - every pair has higher net traction with lower sinkage, except 1311/1301: 1301 is 1 N higher and
+#    1 mm deeper;
+#  - 1636's gross traction at the high slips is 10 N below 1706's;
+#  - 1706 minus 1636 sinkage: 5 mm low, 15 mm high.
+d3 = tempfile.mkdtemp(prefix="grit-report-further-")
+table = {"1111": ((10, 100), (0.030, 0.030), (300, 300)), "1311": ((20, 150), (0.025, 0.025), (280, 280)),
+         "1301": ((21, 151), (0.026, 0.026), (281, 281)), "1706": ((25, 157.5), (0.020, 0.020), (260, 260)),
+         "1636": ((40, 200), (0.015, 0.005), (270, 250))}
+
+
+def further_lines(rows):
+    with open(os.path.join(d3, "sweep_reduced.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for m, (n, z, g) in rows.items():
+            for s in [-0.059, 0.1, 0.4, 0.548]:
+                k = int(s >= 0.4)
+                w.writerow([m, s, n[k], 1, g[k], 1, z[k], 0.001, s, 0.01, 980, 10, 600])
+    subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d3, "-o",
+                           os.path.join(d3, "validation.md")], stdout=subprocess.DEVNULL)
+    found = [ln for ln in open(os.path.join(d3, "validation.md")).read().splitlines() if ln.startswith("- *(5.")]
+    return {ln.split("*:")[0].strip("- *"): ln for ln in found[len(found) // 2:]}, found[:len(found) // 2]
+
+
+further, short = further_lines(table)
+check(len(further) == 5 and len(short) == 5, "five further statements, in the summary and in the sweep section")
+rise = further["(5.3) the rise of net traction from 1111 to 1311 (larger mu_s^p) is larger at larger slips"]
+check("**holds**: 1311 minus 1111 is 50.0 N over slips from 0.4 (2 slips) and 10.0 N over slips up to 0.1 (2 slips)"
+      in rise, "the rise of net traction with mu_s grows with slip")
+close = further["(5.3) at the two largest slips 1706's net traction is close to 1301's and 1311's"]
+check("**holds**: 1706 157.5 vs 1311 150.0 N (5.0 %, uncertainty 0.0 %, 1 slip); 1706 157.5 vs 1301 151.0 N (4.3 %"
+      in close, "1706 close to 1311 and 1301 at the top slips (only 0.548 is at or above 0.45)")
+corr = further["(5.3) across materials, higher net traction goes with lower sinkage"]
+check("**does not hold**" in corr and "9 agree" in corr and "1 do not (1311/1301)" in corr and
+      "0 pairs are undecided" in corr, "one pair of materials against the correlation")
+check("**holds**: 250.0 vs 260.0 N over 2 slips from 0.4" in
+      further["(5.4) 1636 (mu_r^p 0.05) has lower gross traction than 1706 at high slips"], "1636's gross traction")
+check("**holds**: 1706 minus 1636 is 15.00 mm over slips from 0.4 (2 slips) and 5.00 mm over slips up to 0.1" in
+      further["(5.5) 1636's sinkage falls further below 1706's at large slips"], "1636's sinkage gap grows")
+check("- *(5.4) 1636 (mu_r^p 0.05) has lower gross traction than 1706 at high slips*: **holds**." in short,
+      "the summary's verdict alone")
+# The other way round: 1706 20 % above both at the top slips, 1636's gross traction above 1706's, the
+# sinkage gap shrinking and the rise of net traction falling with slip; and 1301 no longer against
+# the correlation.
+table.update({"1311": ((70, 150), (0.025, 0.025), (280, 280)), "1301": ((21, 150), (0.025, 0.025), (281, 281)),
+              "1706": ((65, 180), (0.020, 0.020), (260, 240)), "1636": ((80, 200), (0.005, 0.015), (270, 250))})
+further, _ = further_lines(table)
+check("**does not hold**" in further["(5.3) the rise of net traction from 1111 to 1311 (larger mu_s^p) is larger at "
+                                     "larger slips"], "a rise that falls with slip")
+check("**does not hold**: 1706 180.0 vs 1311 150.0 N (20.0 %" in
+      further["(5.3) at the two largest slips 1706's net traction is close to 1301's and 1311's"], "1706 20 % above")
+check("**does not hold**" in further["(5.4) 1636 (mu_r^p 0.05) has lower gross traction than 1706 at high slips"],
+      "1636's gross traction above 1706's")
+check("**does not hold**" in further["(5.5) 1636's sinkage falls further below 1706's at large slips"],
+      "a sinkage gap that shrinks")
+corr = further["(5.3) across materials, higher net traction goes with lower sinkage"]
+check(corr.startswith("- *(5.3) across materials, higher net traction goes with lower sinkage*: **holds**: ") and
+      "9 agree" in corr and "and 0 do not; 1 pair is undecided in one or both" in corr,
+      "1311/1301 (equal sinkage) undecided, the other nine agree")
+# The first table has slips 0.1 and 0.3 only: no high group.
+check("- *(5.3) the rise of net traction from 1111 to 1311 (larger mu_s^p) is larger at larger slips*: not run yet."
+      in open(out).read(), "no slips from 0.4: not run yet")
 print("validation report and convergence table: OK")
