@@ -87,20 +87,20 @@ def r_squared(ref, ours):
     return float("nan") if total == 0 else 1.0 - resid / total
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("summary")
-    ap.add_argument("reference")
-    ap.add_argument("--slip", choices=["actual", "prescribed"], default="actual",
-                    help="which slip our points sit at (default: the measured mean slip)")
-    ap.add_argument("-o", "--output")
-    a = ap.parse_args()
+def read_reference(path):
+    """A reference CSV's rows (read_table), sorted by slip."""
     quantities = [q for q, _ in QUANTITIES]
-    ref = sorted(read_table(a.reference, ["slip"] + quantities, optional=quantities), key=lambda r: r["slip"])
+    return sorted(read_table(path, ["slip"] + quantities, optional=quantities), key=lambda r: r["slip"])
+
+
+def r2_rows(summary_rows, ref, slip_key="actual_slip"):
+    """Per material (sorted by name): [material, R^2 of each of QUANTITIES, points used of each], of a
+    sweep table's rows (read_table with SUMMARY_COLUMNS) against reference rows (read_reference);
+    our points sit at `slip_key` ('actual_slip' or 'slip')."""
+    quantities = [q for q, _ in QUANTITIES]
     curves = collections.defaultdict(list)
-    for r in read_table(a.summary, SUMMARY_COLUMNS):
+    for r in summary_rows:
         curves[r["material"]].append(r)
-    slip_key = "actual_slip" if a.slip == "actual" else "slip"
     rows = []
     for material in sorted(curves):
         pts = sorted(curves[material], key=lambda r: r[slip_key])
@@ -113,6 +113,20 @@ def main():
             values.append(r_squared([y for y, _ in used], [h for _, h in used]) if len(used) >= 2 else float("nan"))
             used_counts.append(len(used))
         rows.append([material] + values + used_counts)
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("summary")
+    ap.add_argument("reference")
+    ap.add_argument("--slip", choices=["actual", "prescribed"], default="actual",
+                    help="which slip our points sit at (default: the measured mean slip)")
+    ap.add_argument("-o", "--output")
+    a = ap.parse_args()
+    quantities = [q for q, _ in QUANTITIES]
+    ref = read_reference(a.reference)
+    rows = r2_rows(read_table(a.summary, SUMMARY_COLUMNS), ref, "actual_slip" if a.slip == "actual" else "slip")
     given = [len([r for r in ref if r[q] is not None]) for q in quantities]
     prefix = a.output or os.path.join(os.path.dirname(os.path.abspath(a.summary)), "r2")
     with open(prefix + ".csv", "w", newline="") as f:

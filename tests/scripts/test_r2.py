@@ -82,5 +82,26 @@ assert os.path.getsize(png) > 1000
 p = subprocess.run([sys.executable, plot, os.path.join(d, "summary.csv"), "--reference",
                     os.path.join(d, "letters.csv"), "-o", png], capture_output=True, text=True)
 assert p.returncode != 0 and "line 3" in p.stderr and "Traceback" not in p.stderr, p.stderr
+# --best 2: per panel the two best-matching materials, best first, with their R^2 (as the paper's
+# Fig. 9), and on how many of the reference's points (2 of 3: one lies beyond the sweep). A third
+# material C runs against the reference (100 - 100 slip): R^2 well below B's 0.
+with open(os.path.join(d, "summary3.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(cols)
+    for r in csv.reader(open(os.path.join(d, "summary.csv"))):
+        if r[0] != "material":
+            w.writerow(r)
+    for s in [0.0, 0.5, 1.0]:
+        w.writerow(["C", s, 100 - 100 * s, 0, 100 - 100 * s, 0, 200 - 200 * s, 0, s, 0, 980, 10, 1])
+p = subprocess.run([sys.executable, plot, os.path.join(d, "summary3.csv"), "--reference", os.path.join(d, "ref.csv"),
+                    "--best", "2", "-o", png], capture_output=True, text=True, check=True)
+for q in ["net_traction_N", "gross_traction_N", "sinkage_m"]:
+    assert "best %s: A (R^2 1.000 on 2 of 3 points), B (R^2 0.000 on 2 of 3 points)\n" % q in p.stdout, p.stdout
+p = subprocess.run([sys.executable, plot, os.path.join(d, "summary3.csv"), "--reference", os.path.join(d, "ref.csv"),
+                    "--best", "5", "--materials", "B,C", "-o", png], capture_output=True, text=True, check=True)
+assert "best net_traction_N: B (R^2 0.000 on 2 of 3 points), C (R^2 -" in p.stdout, p.stdout  # only among --materials
+p = subprocess.run([sys.executable, plot, os.path.join(d, "summary3.csv"), "--best", "2", "-o", png],
+                   capture_output=True, text=True)
+assert p.returncode != 0 and "--best N needs --reference" in p.stderr, p.stderr
 print("r2.py: R^2 = 1 for an exact curve, 0 for the mean, out-of-range points and empty cells left out, "
-      "malformed references refused; plot_traction.py draws the same reference")
+      "malformed references refused; plot_traction.py draws the same reference and its best matches")
