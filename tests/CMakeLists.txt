@@ -75,6 +75,7 @@ add_test(NAME tools.study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/s
 add_test(NAME tools.study_cost COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_study_cost.py $<TARGET_FILE:grit>)
 add_test(NAME tools.validation_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_validation_report.py)
 add_test(NAME tools.window_halves COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_window_halves.py)
+add_test(NAME tools.window_paired COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_window_paired.py)
 add_test(NAME tools.run_in COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_run_in.py)
 add_test(NAME tools.sweep_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sweep_run.py)
 add_test(NAME tools.track_sinkage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_track_sinkage.py)

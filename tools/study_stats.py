@@ -5,7 +5,21 @@ sample_sd(values): the sample standard deviation of `values` (their units), or N
 scatter_between_beds(groups): per quantity, the scatter of a mean over bed seeds (a BedScatter: the
 standard deviation, in the quantity's units, at the slips repeated and carried to any other slip).
 judge(change, u, limit), combine(verdicts): whether a relative change is within a limit beyond doubt.
+batch_sem(values, blocks): the standard error of a mean of correlated consecutive records.
 """
+
+
+def batch_sem(values, blocks):
+    """Standard error of the mean of consecutive records by batch means (`blocks` blocks of equal
+    length, the remainder left out), which allows for the records' correlation over less than a
+    block; NaN where there are fewer than 2 x blocks records."""
+    if len(values) < 2 * blocks:
+        return float("nan")
+    n = len(values) // blocks
+    means = [sum(values[b * n:(b + 1) * n]) / n for b in range(blocks)]
+    mu = sum(means) / blocks
+    var = sum((m - mu) ** 2 for m in means) / (blocks - 1)
+    return (var / blocks) ** 0.5
 
 
 def sample_sd(values):

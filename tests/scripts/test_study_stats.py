@@ -52,4 +52,8 @@ check(study_stats.judge(-0.115, 0.01, 0.10) == "unresolved" and study_stats.judg
 check(study_stats.combine(["yes", "unresolved", "no"]) == "no" and study_stats.combine(["yes", "yes"]) == "yes"
       and study_stats.combine(["yes", "unresolved"]) == "unresolved", "combine")
 check(conv.judge(0.06, 0.004) == "no" and conv.judge(0.04, 0.004) == "yes", "convergence judges against 5 %")
+# Batch means: blocks of 1s and 3s have means 1 and 3 (sd sqrt 2), so the mean's standard error is
+# sqrt(2 / 2) = 1; a remainder past the last whole block is left out; under 2 x blocks records, NaN.
+check(study_stats.batch_sem([1.0] * 10 + [3.0] * 10 + [100.0], 2) == 1.0, "batch means of two blocks")
+check(study_stats.batch_sem([1.0, 2.0, 3.0], 2) != study_stats.batch_sem([1.0, 2.0, 3.0], 2), "too few records")
 print("study_stats: all checks passed")
