@@ -322,4 +322,28 @@ check(corr.startswith("- *(5.3) across materials, higher net traction goes with 
 # The first table has slips 0.1 and 0.3 only: no high group.
 check("- *(5.3) the rise of net traction from 1111 to 1311 (larger mu_s^p) is larger at larger slips*: not run yet."
       in open(out).read(), "no slips from 0.4: not run yet")
+# The Fig. 5 case's series: tools/plot_timeseries.py --csv keeps a run's series and means as a table,
+# and the report draws the figure again from that table alone.
+import numpy as np  # noqa: E402
+res = os.path.join(d, "fig5_result.h5")
+t = np.linspace(0.0, 12.0, 200)
+fake_result.write(res, "finished", {"wheel_x": -0.4 + 0.05 * t, "time": t, "net_traction": 280 + np.sin(t),
+                                    "sinkage": np.full(200, 0.0087)}, (-0.25, 0.25))
+series = os.path.join(d, "timeseries_1636_0.458.csv")
+subprocess.check_call([sys.executable, os.path.join(tools, "plot_timeseries.py"), res, "--time", "--csv", series, "-o",
+                       os.path.join(d, "fig5_direct.png")], stdout=subprocess.DEVNULL)
+kept = open(series).read()
+check("# window: wheel_x in [-0.25, 0.25] m" in kept and "# mean net_traction: 1\n" in kept and
+      "%.17g" % (280 + np.sin(t[1])) in kept, "the series and the summary's means kept to 17 digits")
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out],
+                      stdout=subprocess.DEVNULL)
+check("as the paper's Fig. 5 shows them (1636 at slip 0.458" in open(out).read() and
+      os.path.getsize(os.path.join(d, "timeseries_1636_0.458.png")) > 1000, "the Fig. 5-like figure from the table")
+with open(series, "w") as f:
+    f.write("# source: x\ntime,wheel_x\n0,0\n")
+p = subprocess.run([sys.executable, os.path.join(tools, "plot_timeseries.py"), series, "-o", os.path.join(d, "x.png")],
+                   capture_output=True, text=True)
+check(p.returncode != 0 and "missing column(s) net_traction" in p.stderr and "Traceback" not in p.stderr,
+      "a table without the columns is refused naming them")
+os.remove(series)
 print("validation report and convergence table: OK")
