@@ -186,6 +186,12 @@ check(rows["deeper"]["within_5pct"] == "unresolved", "a change within twice its 
 check(abs(float(rows["deeper"]["net_traction_N_change_u"]) - 0.07) < 1e-4, "own bed carries the scatter between beds")
 check(abs(float(rows["dt2"]["net_traction_N_change_u"]) - 0.07) < 1e-4 and rows["dt2"]["within_5pct"] == "unresolved",
       "the base run's bed carries it too")
+# What the bar would take: deeper's one case needs (2 x 7 % / 5 %)^2 -> 8 pairs of two 60 s runs
+# (0.27 core-hours), its five cases not run at that mean: 1.6 core-hours; longer has no case yet.
+conv_md = open(os.path.join(d, "convergence.md")).read()
+check("| deeper | 1311 | 0.2 | 8 | 0.03 | 0 |" in conv_md, "the bar's pairs for a case run")
+check("about 2 core-hours (deeper 2), 0.0 days of this machine's two cores; not counted, no case run yet: longer."
+      in conv_md, "the bar's total, cases not run at the mean of the run ones")
 # dt4 on seed 2 is paired with the base rig on seed 2, not seed 1.
 check(abs(float(rows["dt4_s2"]["net_traction_N_change"]) - 0.09) < 1e-9 and rows["dt4_s2"]["bed_seed"] == "2",
       "paired with the same seed")
