@@ -190,8 +190,35 @@ check(abs(float(rows["dt2"]["net_traction_N_change_u"]) - 0.07) < 1e-4 and rows[
 # (0.27 core-hours), its five cases not run at that mean: 1.6 core-hours; longer has no case yet.
 conv_md = open(os.path.join(d, "convergence.md")).read()
 check("| deeper | 1311 | 0.2 | 8 | 0.03 | 0 |" in conv_md, "the bar's pairs for a case run")
-check("about 2 core-hours (deeper 2), 0.0 days of this machine's two cores; not counted, no case run yet: longer."
+check("materials of each (a case not run yet at the mean of its material's run ones, or of its variants'): "
+      "about 2 core-hours (deeper 2), 0.0 days of this machine's two cores; not counted, no case run yet: longer."
       in conv_md, "the bar's total, cases not run at the mean of the run ones")
+# The bar's sum on its own: 1311 run at four slips (1, 2, 3 and 100 core-hours: the cheapest three
+# count, 6), 1706 at one (4: three slips at its mean, 12), so 18 for deeper. 'window' shares the
+# longer bin's runs: one case, at the larger of the two needs ((2 x 10 % / 5 %)^2 = 16 pairs of 1 h).
+sys.path.insert(0, tools)
+import study_tools  # noqa: E402
+bar = study_tools.tool_module("convergence")
+
+
+def bar_line(v, mat, slip, u):
+    return dict({q + "_change_u": str(u) for q, _ in bar.QUANTITIES}, variant=v, material=mat, slip=slip,
+                within_5pct="unresolved")
+
+
+# u = 2.5 % needs one pair; a pair's hours are its two runs' wall times.
+lines = [bar_line("deeper", "1311", s, 0.025) for s in ("0", "0.1", "0.2", "0.4")] + \
+    [bar_line("deeper", "1706", "0.1", 0.025), bar_line("longer", "1311", "0.2", 0.05),
+     bar_line("window", "1311", "0.2", 0.1), bar_line("dt4", "1311", "0.2", 0.5)]
+walls = {("deeper", "1311", s): (h * 1800, h * 1800) for s, h in (("0", 1), ("0.1", 2), ("0.2", 3), ("0.4", 100))}
+walls.update({("deeper", "1706", "0.1"): (7200, 7200), ("longer", "1311", "0.2"): (1800, 1800),
+              ("window", "1311", "0.2"): (1800, 1800)})
+cost, totals, missing = bar.bar_cost(lines, walls)
+check(abs(totals["deeper"] - 18) < 1e-9, "the bar: cheapest three slips, a slip not run at its material's mean")
+longer = [c for c in cost if c["family"] == "longer"]
+check(len(longer) == 1 and longer[0]["pairs"] == 16 and abs(totals["longer"] - 16 * 6) < 1e-9,
+      "window and longer share runs: one case at the larger need, the second material at the first's mean")
+check(missing == [] and all(c["family"] != "dt4" for c in cost), "only the bar's variants count")
 # dt4 on seed 2 is paired with the base rig on seed 2, not seed 1.
 check(abs(float(rows["dt4_s2"]["net_traction_N_change"]) - 0.09) < 1e-9 and rows["dt4_s2"]["bed_seed"] == "2",
       "paired with the same seed")
