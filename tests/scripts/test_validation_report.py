@@ -201,19 +201,19 @@ import study_tools  # noqa: E402
 bar = study_tools.tool_module("convergence")
 
 
-def bar_line(v, mat, slip, u):
-    return dict({q + "_change_u": str(u) for q, _ in bar.QUANTITIES}, variant=v, material=mat, slip=slip,
-                within_5pct="unresolved")
+def bar_line(v, mat, slip, u, hours):
+    """A convergence.csv row on bed seed 1 whose run took `hours` / 2 (the pair's other half is the
+    base run's, given the same)."""
+    return dict({q + "_change_u": str(u) for q, _ in bar.QUANTITIES}, variant=v, bed_seed="1", material=mat,
+                slip=slip, within_5pct="" if v == "base" else "unresolved", wall_time_s=str(hours * 1800))
 
 
 # u = 2.5 % needs one pair; a pair's hours are its two runs' wall times.
-lines = [bar_line("deeper", "1311", s, 0.025) for s in ("0", "0.1", "0.2", "0.4")] + \
-    [bar_line("deeper", "1706", "0.1", 0.025), bar_line("longer", "1311", "0.2", 0.05),
-     bar_line("window", "1311", "0.2", 0.1), bar_line("dt4", "1311", "0.2", 0.5)]
-walls = {("deeper", "1311", s): (h * 1800, h * 1800) for s, h in (("0", 1), ("0.1", 2), ("0.2", 3), ("0.4", 100))}
-walls.update({("deeper", "1706", "0.1"): (7200, 7200), ("longer", "1311", "0.2"): (1800, 1800),
-              ("window", "1311", "0.2"): (1800, 1800)})
-cost, totals, missing = bar.bar_cost(lines, walls)
+cases = [("1311", s, h) for s, h in (("0", 1), ("0.1", 2), ("0.2", 3), ("0.4", 100))] + [("1706", "0.1", 4)]
+lines = [bar_line(v, m, s, 0.025, h) for m, s, h in cases for v in ("base", "deeper")] + \
+    [bar_line("longer", "1311", "0.5", 0.05, 1), bar_line("window", "1311", "0.5", 0.1, 1),
+     bar_line("base", "1311", "0.5", 0, 1), bar_line("dt4", "1311", "0.2", 0.5, 1)]
+cost, totals, missing = bar.bar_cost(lines)
 check(abs(totals["deeper"] - 18) < 1e-9, "the bar: cheapest three slips, a slip not run at its material's mean")
 longer = [c for c in cost if c["family"] == "longer"]
 check(len(longer) == 1 and longer[0]["pairs"] == 16 and abs(totals["longer"] - 16 * 6) < 1e-9,
@@ -251,7 +251,8 @@ check("the largest change of each mean against the seed-1 run): at slip 0.2 (1 r
 check("Of 4 variant runs, 0 are shown to move every mean by at most 5 %, 0 to move some mean by more, and 4 are "
       "unresolved" in text, "seed repeats are not variant cases")
 check("- Reduced rig against larger rigs: 0 of 4 variant runs shown within 5 %, 0 beyond, 4 unresolved; the issue's "
-      "bar (two materials, three slips, depth, length and window) is not met yet." in text, "summary: convergence")
+      "bar (two materials, three slips, depth, length and window) is not met yet; at the scatter seen so far it would "
+      "take about 2 core-hours (0 days of two cores; longer not run yet, not counted)." in text, "summary: convergence")
 # With that scatter between beds (4.95 N of net traction, held at every slip), the 1311 -> 1706
 # fall of net traction (-2 N of 30 N, one bed each) is no longer told apart from it, while the
 # larger changes stay judged.
