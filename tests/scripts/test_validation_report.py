@@ -186,18 +186,23 @@ check(rows["deeper"]["within_5pct"] == "unresolved", "a change within twice its 
 check(abs(float(rows["deeper"]["net_traction_N_change_u"]) - 0.07) < 1e-4, "own bed carries the scatter between beds")
 check(abs(float(rows["dt2"]["net_traction_N_change_u"]) - 0.07) < 1e-4 and rows["dt2"]["within_5pct"] == "unresolved",
       "the base run's bed carries it too")
-# What the bar would take: deeper's one case needs (2 x 7 % / 5 %)^2 -> 8 pairs of two 60 s runs
-# (0.27 core-hours), its five cases not run at that mean: 1.6 core-hours; longer has no case yet.
-conv_md = open(os.path.join(d, "convergence.md")).read()
-check("| deeper | 1311 | 0.2 | 8 | 0.03 | 0 |" in conv_md, "the bar's pairs for a case run")
-check("materials of each (a case not run yet at the mean of its material's run ones, or of its variants'): "
-      "about 2 core-hours (deeper 2), 0.0 days of this machine's two cores; not counted, no case run yet: longer."
-      in conv_md, "the bar's total, cases not run at the mean of the run ones")
-# The bar's sum on its own: 1311 run at four slips (1, 2, 3 and 100 core-hours: the cheapest three
-# count, 6), 1706 at one (4: three slips at its mean, 12), so 18 for deeper. 'window' shares the
-# longer bin's runs: one case, at the larger of the two needs ((2 x 10 % / 5 %)^2 = 16 pairs of 1 h).
+# What the bar would take: deeper's one case needs (2 x 7 % / 5 %)^2 -> 8 pairs. With one material at
+# one slip there are not three slips of two materials to choose from, so nothing is chosen.
+bar_rows = list(csv.DictReader(open(os.path.join(d, "convergence_bar.csv"))))
+check([(r["family"], r["source"], r["pairs"], r["chosen"]) for r in bar_rows] == [("deeper", "measured", "8", "no")],
+      "the bar's table: a case run is measured")
+check("What the issue's bar" not in open(os.path.join(d, "convergence.md")).read(), "no route to the bar, no section")
+# The bar's route on its own. Base runs of 1311 and 1706 with every mean 100 and no standard error,
+# and a scatter between beds of 4 at every slip: a pair's u is sqrt(2) x 4 %, which needs
+# (2 x 5.66 % / 5 %)^2 = 5.1 -> 6 pairs. deeper ran 1311 at slip 0.1 (u 2.5 %: one pair; its run and
+# the base run 0.5 h each), so a predicted pair costs twice the base run's wall time: 1311 at 0.2
+# (0.5 h) 6, at 0.4 (1 h) 12, at 0.548 (10 h) 120 core-hours, 1706 at each of 0.1, 0.2, 0.4 6. The
+# cheapest route: 1311 at 0.1, 0.2, 0.4 (1 + 6 + 12) and 1706 (18), 37. 'window' shares the longer
+# bin's runs: its case at the larger of the two needs ((2 x 10 % / 5 %)^2 = 16 pairs), 16 + 6 + 12 +
+# 18 = 52.
 sys.path.insert(0, tools)
 import study_tools  # noqa: E402
+import study_stats  # noqa: E402
 bar = study_tools.tool_module("convergence")
 
 
@@ -208,17 +213,31 @@ def bar_line(v, mat, slip, u, hours):
                 slip=slip, within_5pct="" if v == "base" else "unresolved", wall_time_s=str(hours * 1800))
 
 
-# u = 2.5 % needs one pair; a pair's hours are its two runs' wall times.
-cases = [("1311", s, h) for s, h in (("0", 1), ("0.1", 2), ("0.2", 3), ("0.4", 100))] + [("1706", "0.1", 4)]
-lines = [bar_line(v, m, s, 0.025, h) for m, s, h in cases for v in ("base", "deeper")] + \
-    [bar_line("longer", "1311", "0.5", 0.05, 1), bar_line("window", "1311", "0.5", 0.1, 1),
-     bar_line("base", "1311", "0.5", 0, 1), bar_line("dt4", "1311", "0.2", 0.5, 1)]
-cost, totals, missing = bar.bar_cost(lines)
-check(abs(totals["deeper"] - 18) < 1e-9, "the bar: cheapest three slips, a slip not run at its material's mean")
-longer = [c for c in cost if c["family"] == "longer"]
-check(len(longer) == 1 and longer[0]["pairs"] == 16 and abs(totals["longer"] - 16 * 6) < 1e-9,
-      "window and longer share runs: one case at the larger need, the second material at the first's mean")
+lines = [bar_line("base", "1311", "0.1", 0, 1), bar_line("deeper", "1311", "0.1", 0.025, 1),
+         bar_line("longer", "1311", "0.1", 0.05, 1), bar_line("window", "1311", "0.1", 0.1, 1),
+         bar_line("dt4", "1311", "0.1", 0.5, 1)]
+base_runs = {}
+for mat, slip, wall in [("1311", 0.1, 1800), ("1311", 0.2, 1800), ("1311", 0.4, 3600), ("1311", 0.548, 36000),
+                        ("1706", 0.1, 1800), ("1706", 0.2, 1800), ("1706", 0.4, 1800)]:
+    base_runs[(mat, slip)] = dict({q: "100" for q, _ in bar.QUANTITIES}, **{bar.SEM[q]: "0" for q, _ in bar.QUANTITIES},
+                                  wall_time_s=str(wall))
+floor = {q: study_stats.BedScatter({("1311", 0.2): 4.0}) for q, _ in bar.QUANTITIES}
+cost, totals, missing = bar.bar_cost(lines, base_runs, floor)
+check(abs(totals["deeper"] - 37) < 1e-9, "the bar: the cheapest three slips of the cheapest two materials")
+check(abs(totals["longer"] - 52) < 1e-9, "window and longer share runs, at the larger need")
+chosen = {(c["family"], c["material"], c["slip"]) for c in cost if c["chosen"] == "yes"}
+check(("deeper", "1311", "0.548") not in chosen and len(chosen) == 12, "the dear slip is left out")
+check([c["pairs"] for c in cost if c["family"] == "longer" and c["source"] == "measured"] == [16] and
+      all(c["pairs"] == 6 for c in cost if c["source"] == "predicted"), "measured and predicted needs")
 check(missing == [] and all(c["family"] != "dt4" for c in cost), "only the bar's variants count")
+check(bar.bar_cost(lines[:2], base_runs, floor)[2] == ["longer"], "a family with no case run is named")
+with open(os.path.join(d, "convergence_bar.csv"), "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=bar.BAR_HEADER)
+    w.writeheader()
+    w.writerows(cost)
+subprocess.check_call([sys.executable, os.path.join(tools, "validation_report"), "--dir", d, "-o", out])
+check("is not met yet; at the scatter seen so far its cheapest route would take about 89 core-hours (2 days of two "
+      "cores)." in open(out).read(), "the summary's cost of the bar")
 # dt4 on seed 2 is paired with the base rig on seed 2, not seed 1.
 check(abs(float(rows["dt4_s2"]["net_traction_N_change"]) - 0.09) < 1e-9 and rows["dt4_s2"]["bed_seed"] == "2",
       "paired with the same seed")
@@ -251,8 +270,7 @@ check("the largest change of each mean against the seed-1 run): at slip 0.2 (1 r
 check("Of 4 variant runs, 0 are shown to move every mean by at most 5 %, 0 to move some mean by more, and 4 are "
       "unresolved" in text, "seed repeats are not variant cases")
 check("- Reduced rig against larger rigs: 0 of 4 variant runs shown within 5 %, 0 beyond, 4 unresolved; the issue's "
-      "bar (two materials, three slips, depth, length and window) is not met yet; at the scatter seen so far it would "
-      "take about 2 core-hours (0 days of two cores; longer not run yet, not counted)." in text, "summary: convergence")
+      "bar (two materials, three slips, depth, length and window) is not met yet." in text, "summary: convergence")
 # With that scatter between beds (4.95 N of net traction, held at every slip), the 1311 -> 1706
 # fall of net traction (-2 N of 30 N, one bed each) is no longer told apart from it, while the
 # larger changes stay judged.
