@@ -231,6 +231,10 @@ check([c["pairs"] for c in cost if c["family"] == "longer" and c["source"] == "m
       all(c["pairs"] == 6 for c in cost if c["source"] == "predicted"), "measured and predicted needs")
 check(missing == [] and all(c["family"] != "dt4" for c in cost), "only the bar's variants count")
 check(bar.bar_cost(lines[:2], base_runs, floor)[2] == ["longer"], "a family with no case run is named")
+# One material with slips enough is no route: nothing is chosen and nothing is summed.
+only_1311 = {k: v for k, v in base_runs.items() if k[0] == "1311"}
+one = bar.bar_cost(lines[:2], only_1311, floor)
+check(not any(c["chosen"] == "yes" for c in one[0]) and one[1] == {}, "no route with one material")
 # Half the sinkage: its u doubles to 11.3 % and needs (2 x 11.3 % / 5 %)^2 = 20.5 -> 21 pairs, the most.
 base_runs[("1706", 0.4)]["sinkage_m"] = "50"
 worst = [c for c in bar.bar_cost(lines[:2], base_runs, floor)[0] if (c["material"], c["slip"]) == ("1706", "0.4")]
