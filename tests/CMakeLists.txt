@@ -5,6 +5,7 @@ add_executable(grit_tests
   unit/granular/TestClumpTemplate.cpp
   unit/granular/TestHertzImpact.cpp
   unit/granular/TestObliqueImpact.cpp
+  unit/granular/TestTangential.cpp
   unit/granular/TestSphereOnPlane.cpp
   unit/granular/TestJkr.cpp
   unit/granular/TestClumpMotion.cpp

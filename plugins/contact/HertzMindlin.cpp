@@ -27,6 +27,7 @@ void HertzMindlinModel::Compute(const ContactBatch& batch) const
     // registers instead of being reloaded for every contact.
     const ContactBatch b = batch;
     const bool clip = mSettings.tension == TensionPolicy::Clip;
+    const Vec3* vs = b.springVelocity ? b.springVelocity : b.relativeVelocity;
     for (std::size_t k = 0; k < b.count; ++k)
     {
         Real* hist = b.history + 3 * k;
@@ -41,23 +42,13 @@ void HertzMindlinModel::Compute(const ContactBatch& batch) const
             continue;
         }
         const PairCoeffs& c = b.pairs[b.pair[k]];
-        const Vec3& n = b.normal[k];
-        const Vec3& v = b.relativeVelocity[k];
-        const Real R = b.Rstar[k], m = b.mstar[k];
-        const Real a = parts::HertzContactRadius(R, delta);
-        // Eqs. 4 and 10 with S_n = 2 E* a, S_t = 8 G* a: both dampers scale with sqrt(a m*).
-        const Real am = std::sqrt(a * m);
-        // Normal: Hertz (Eq. 1, F = 4/3 E* a delta) plus viscoelastic damping (Eqs. 4-7).
-        const Real vn = n.dot(v);
-        Real Fn = 4.0 / 3.0 * c.Estar * a * delta - c.dampN * am * vn;
-        if (clip && Fn < 0) Fn = 0;
-        // Tangential: Mindlin spring with history (Eqs. 8-9), damping (Eq. 10), Coulomb limit.
-        const Vec3 vt = v - vn * n;
-        const Real St = parts::TangentialStiffness(c.Gstar, a);
-        const Real ct = c.dampT * am;
-        const Vec3 Ft = parts::MindlinTangential(hist, n, vt, b.dt, St, ct, c.mus, Fn);
-        b.force[k] = Fn * n + Ft;
-        b.rollingLoad[k] = parts::RollingLoad(c.mur, Fn);
+        const Real a = parts::HertzContactRadius(b.Rstar[k], delta);
+        // Eq. 1's elastic force is the paper's F_n: it also limits friction and rolling.
+        const Real Fel = parts::HertzForce(c.Estar, a, delta);
+        const parts::ContactForce f = parts::MindlinContact(c, a, Fel, Fel, clip, b.normal[k], b.relativeVelocity[k],
+                                                            vs[k], b.mstar[k], b.dt, hist);
+        b.force[k] = f.force;
+        b.rollingLoad[k] = f.rollingLoad;
         b.touching[k] = 1;
     }
 }

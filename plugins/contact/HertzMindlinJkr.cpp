@@ -19,56 +19,50 @@ std::vector<std::string> HertzMindlinJkrModel::MaterialKeys() const
 Real HertzMindlinJkrModel::InteractionRange(const PairCoeffs& c, Real Rstar) const
 {
     if (c.gamma <= 0) return 0.0;
-    return -parts::Jkr(c.gamma, c.Estar, Rstar).deltaCrit;
+    return -parts::Jkr(c.gamma, c.Estar, Rstar).deltaCut;
 }
 
 void HertzMindlinJkrModel::Compute(const ContactBatch& batch) const
 {
     // A local copy, as in hertz_mindlin: its pointers stay in registers across the output stores.
     const ContactBatch b = batch;
+    const Vec3* vs = b.springVelocity ? b.springVelocity : b.relativeVelocity;
     for (std::size_t k = 0; k < b.count; ++k)
     {
         Real* hist = b.history + 4 * k;
         const Real delta = b.overlap[k];
         const PairCoeffs& c = b.pairs[b.pair[k]];
-        const Real R = b.Rstar[k], m = b.mstar[k];
-        Real a = 0, Fel = 0, load = 0;
-        bool bonded = false;
-        if (c.gamma > 0)
+        const Real R = b.Rstar[k];
+        // The elastic normal force (N) and, in touch, what limits friction and rolling (N).
+        Real Fel = 0, load = 0;
+        bool acts = delta > 0;
+        if (c.gamma <= 0)
         {
-            // A bond forms at touch and lasts until the a(delta) branch ends (Eq. 13). hist[3] holds
-            // sqrt(a) of the step before (0: no bond), Newton's start for this step's root.
+            // Hertz (Eq. 1) exactly as hertz_mindlin computes it.
+            if (acts) Fel = load = parts::HertzForce(c.Estar, parts::HertzContactRadius(R, delta), delta);
+        }
+        else
+        {
+            // EDEM's JKR: one force curve on approach and retreat, the stable branch of Eq. 13 from
+            // delta_c (a gap) on; zero below. hist[3] keeps sqrt(a) of the step before, Newton's start.
+            // In compression s^3 > 2 c R*, well right of the fold: no clamp, no fold needed.
             Real s = 0;
-            if (delta > 0)
-            {
-                // In compression s^3 > 2 c R*, well right of the fold (s^3 = c R* / 2): no clamp,
-                // and the fold and break point are not needed.
-                bonded = true;
+            if (acts)
                 s = parts::Jkr::RootOfA(delta, c.jkrC, R, hist[3]);
-            }
-            else if (hist[3] != 0)
+            else
             {
                 const parts::Jkr jkr(c.gamma, c.Estar, R);
-                bonded = delta >= jkr.deltaCrit;
-                if (bonded)
-                    s = std::max(parts::Jkr::RootOfA(delta, c.jkrC, R, hist[3]), std::sqrt(jkr.aCrit));
+                acts = delta >= jkr.deltaCut;
+                if (acts) s = std::max(parts::Jkr::RootOfA(delta, c.jkrC, R, hist[3]), std::sqrt(jkr.aFold));
             }
-            if (bonded)
+            if (acts)
             {
-                a = s * s;
                 Fel = parts::Jkr::ForceFromRoot(s, c.jkrPull, c.Estar, R);
-                load = parts::Jkr::RepulsivePart(a, c.Estar, R);
+                load = parts::Jkr::RepulsivePart(s * s, c.Estar, R);
                 hist[3] = s;
             }
         }
-        else if (delta > 0)
-        {
-            bonded = true;
-            a = parts::HertzContactRadius(R, delta);
-            Fel = parts::HertzForce(c.Estar, R, delta);
-            load = Fel;
-        }
-        if (!bonded)
+        if (!acts)
         {
             hist[0] = hist[1] = hist[2] = hist[3] = 0;
             b.force[k].setZero();
@@ -76,20 +70,22 @@ void HertzMindlinJkrModel::Compute(const ContactBatch& batch) const
             b.touching[k] = 0;
             continue;
         }
-        if (c.gamma <= 0) hist[3] = 1;
-        const Vec3& n = b.normal[k];
-        const Vec3& v = b.relativeVelocity[k];
-        const Real vn = n.dot(v);
-        // Eqs. 4 and 10 with S_n = 2 E* a, S_t = 8 G* a: both dampers scale with sqrt(a m*).
-        const Real am = std::sqrt(a * m);
-        const Real Fn = Fel - c.dampN * am * vn;
-        const Vec3 vt = v - vn * n;
-        const Real St = parts::TangentialStiffness(c.Gstar, a);
-        const Real ct = c.dampT * am;
-        const Vec3 Ft = parts::MindlinTangential(hist, n, vt, b.dt, St, ct, c.mus, load);
-        b.force[k] = Fn * n + Ft;
-        b.rollingLoad[k] = parts::RollingLoad(c.mur, load);
         b.touching[k] = 1;
+        if (delta <= 0)
+        {
+            // Attraction across a gap: with no overlap the Hertz-Mindlin parts (S_n = 2 E* a,
+            // S_t = 8 G* a at a = sqrt(R* delta) = 0) vanish: no damping, tangential spring or rolling.
+            hist[0] = hist[1] = hist[2] = 0;
+            b.force[k] = Fel * b.normal[k];
+            b.rollingLoad[k] = 0;
+            continue;
+        }
+        // Damping and the tangential spring as Hertz-Mindlin's, at the Hertz radius sqrt(R* delta).
+        const parts::ContactForce f =
+            parts::MindlinContact(c, parts::HertzContactRadius(R, delta), Fel, load, false, b.normal[k],
+                                  b.relativeVelocity[k], vs[k], b.mstar[k], b.dt, hist);
+        b.force[k] = f.force;
+        b.rollingLoad[k] = f.rollingLoad;
     }
 }
 

@@ -14,12 +14,14 @@ struct HertzMindlinJkrSettings
     static HertzMindlinJkrSettings Parse(const PluginSettings& s);
 };
 
-/// JKR contacts form at geometric touch (delta = 0) and persist while separating until
-/// delta = deltaCrit < 0, where the stable a(delta) branch of Eq. 13 ends. The Coulomb and rolling
-/// limits use the repulsive part 4 E* a^3 / (3 R*) of Eq. 12, and the stiffnesses of Eqs. 7 and 9 are
-/// evaluated with the JKR contact radius a. History: tangential displacement (3, m) and the bond
-/// (1): sqrt(a) of the last step (m^(1/2)) for a cohesive pair, where it starts the next step's
-/// Newton solve, 1 for a touching pair without cohesion, 0 for no bond.
+/// Hertz-Mindlin with JKR cohesion as EDEM documents it (Altair EDEM, "Hertz-Mindlin with JKR"):
+/// the normal force follows one curve, Eq. 12 on the stable branch of Eq. 13, on loading and
+/// unloading alike, from EDEM's delta_c < 0 (a gap, where attraction starts on approach and ends on
+/// retreat) on; no force below delta_c. Damping (Eqs. 4-7) and the tangential spring (Eqs. 8-10) are
+/// Hertz-Mindlin's, at the Hertz radius sqrt(R* delta), so they act only in overlap. The Coulomb and
+/// rolling limits use the repulsive part 4 E* a^3 / (3 R*) of Eq. 12. At gamma = 0 the forces are
+/// hertz_mindlin's, bit for bit. History: tangential displacement (3, m) and sqrt(a) of the last step
+/// (1, m^(1/2), 0 when out of range), where the next step's Newton solve starts.
 class HertzMindlinJkrModel : public ContactModel
 {
 public:

@@ -17,11 +17,15 @@ namespace grit
 struct ContactBatch
 {
     std::size_t count = 0;
-    Real dt = 0; ///< time step, s
+    Real dt = 0; ///< time the tangential springs advance over, s: the step (0 at a world's first evaluation)
     // --- inputs ---
     const Real* overlap = nullptr;          ///< delta_n, m: > 0 overlapping, < 0 a gap
     const Vec3* normal = nullptr;           ///< unit normal from j towards i
-    const Vec3* relativeVelocity = nullptr; ///< velocity of i minus velocity of j at the contact point, m/s
+    const Vec3* relativeVelocity = nullptr; ///< velocity of i minus velocity of j at the contact point, m/s,
+                                            ///< predicted to the end of the step (the dampers see it)
+    /// The same relative velocity at mid-step, the one the positions drifted with over the step
+    /// (m/s): the tangential spring advances by its tangential part times dt. Null: relativeVelocity.
+    const Vec3* springVelocity = nullptr;
     const Real* Rstar = nullptr;            ///< equivalent radius (Eq. 2), m
     const Real* mstar = nullptr;            ///< equivalent mass (Eq. 5), kg
     const std::uint32_t* pair = nullptr;    ///< material pair index (MaterialTable::PairIndex)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/Types.h"
+#include "granular/Material.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +11,11 @@
 namespace grit::parts
 {
 
-/// Hertz normal force, Eq. 1: F = 4/3 E* sqrt(R*) delta^(3/2) (N); delta > 0 (m).
-inline Real HertzForce(Real Estar, Real Rstar, Real delta)
+/// Hertz normal force, Eq. 1, written with the contact radius a = sqrt(R* delta) (m):
+/// F = 4/3 E* sqrt(R*) delta^(3/2) = 4/3 E* a delta (N); delta > 0 (m).
+inline Real HertzForce(Real Estar, Real a, Real delta)
 {
-    return 4.0 / 3.0 * Estar * std::sqrt(Rstar * delta) * delta;
+    return 4.0 / 3.0 * Estar * a * delta;
 }
 
 /// Hertz contact radius a = sqrt(R* delta), m.
@@ -30,11 +32,18 @@ inline Real TangentialStiffness(Real Gstar, Real a)
 
 /// Mindlin tangential spring with history (Eqs. 8-10) and the Coulomb limit.
 /// `xi` is the tangential displacement history (m), updated in place: it is first turned into the
-/// current tangent plane (keeping its length), then advanced by v_t dt. When |F_t| exceeds mu F_load
-/// the force is scaled to the limit and the history reset so that spring + damping equals it.
-/// Returns the tangential force on i (N).
-inline Vec3 MindlinTangential(Vec3& xi, const Vec3& n, const Vec3& vt, Real dt, Real St, Real ct, Real mu,
-                              Real load)
+/// current tangent plane (keeping its length), then advanced by the tangential part of `vs` times dt.
+/// `vs` (m/s) is the relative velocity the positions drifted with over the step (mid-step), so the
+/// spring and the positions move together and the sticking oscillation is integrated to second order
+/// without numerical damping; `vt` (m/s, tangential) is the predicted end-of-step velocity the damper
+/// (Eq. 10) sees. When the trial force -S_t xi - c_t v_t exceeds mu F_load the contact slides: the
+/// force is mu F_load along the trial force, and the spring is set to what the damper leaves of it,
+/// xi = -(F_t - F_damp) / S_t, or to zero where the damper alone exceeds the limit. The stored spring
+/// so never points along the slip, and the friction opposes the slip from the first step of a contact
+/// that forms while sliding (where S_t is near zero and the damper dominates); keeping the damper's
+/// share makes the force continuous where sliding stops. Returns the tangential force on i (N).
+inline Vec3 MindlinTangential(Vec3& xi, const Vec3& n, const Vec3& vt, const Vec3& vs, Real dt, Real St,
+                              Real ct, Real mu, Real load)
 {
     const Real before = xi.squaredNorm();
     if (before > 0)
@@ -53,7 +62,7 @@ inline Vec3 MindlinTangential(Vec3& xi, const Vec3& n, const Vec3& vt, Real dt, 
             if (after > 0) xi *= std::sqrt(before / after);
         }
     }
-    xi += vt * dt;
+    xi += (vs - n * n.dot(vs)) * dt;
     const Vec3 damp = -ct * vt;
     Vec3 Ft = -St * xi + damp;
     const Real limit = mu * std::max(load, 0.0);
@@ -61,17 +70,18 @@ inline Vec3 MindlinTangential(Vec3& xi, const Vec3& n, const Vec3& vt, Real dt, 
     if (f2 > limit * limit)
     {
         Ft *= limit / std::sqrt(f2);
-        xi = -(Ft - damp) / St;
+        const Vec3 spring = Ft - damp;
+        xi = spring.dot(Ft) > 0 ? Vec3(-spring / St) : Vec3::Zero();
     }
     return Ft;
 }
 
 /// MindlinTangential on a history kept as three Reals `hist` (m), read and written in place.
-inline Vec3 MindlinTangential(Real* hist, const Vec3& n, const Vec3& vt, Real dt, Real St, Real ct, Real mu,
-                              Real load)
+inline Vec3 MindlinTangential(Real* hist, const Vec3& n, const Vec3& vt, const Vec3& vs, Real dt, Real St,
+                              Real ct, Real mu, Real load)
 {
     Vec3 xi(hist[0], hist[1], hist[2]);
-    const Vec3 Ft = MindlinTangential(xi, n, vt, dt, St, ct, mu, load);
+    const Vec3 Ft = MindlinTangential(xi, n, vt, vs, dt, St, ct, mu, load);
     hist[0] = xi.x();
     hist[1] = xi.y();
     hist[2] = xi.z();
@@ -86,12 +96,43 @@ inline Real RollingLoad(Real mur, Real load)
     return mur * std::max(load, 0.0);
 }
 
+/// Force on side i (N) and mu_r F_load (N) of one contact.
+struct ContactForce
+{
+    Vec3 force;
+    Real rollingLoad;
+};
+
+/// The Hertz-Mindlin (no slip) contact once its elastic normal force is known: normal damping
+/// (Eqs. 4-7), Mindlin spring with damping and the Coulomb limit (Eqs. 8-10), rolling load (Eq. 11).
+/// hertz_mindlin and hertz_mindlin_jkr both end here, so at gamma = 0 they give the same bits.
+/// a: the Hertz contact radius sqrt(R* delta) (m) of the stiffnesses S_n = 2 E* a, S_t = 8 G* a (EDEM
+/// evaluates the damping and tangential parts as Hertz-Mindlin's under JKR too); Fel: the elastic
+/// normal force (N, Eq. 1 or 12); load: the force that limits friction and rolling (N), the elastic
+/// force of Eq. 1 (the paper's F_n) or JKR's repulsive part; clip: floor the total normal force at 0.
+/// n, v, vs, hist, dt as for MindlinTangential (v the predicted relative velocity, vs the mid-step
+/// one); m: m* (kg).
+inline ContactForce MindlinContact(const PairCoeffs& c, Real a, Real Fel, Real load, bool clip, const Vec3& n,
+                                   const Vec3& v, const Vec3& vs, Real m, Real dt, Real* hist)
+{
+    // Eqs. 4 and 10 with S_n = 2 E* a, S_t = 8 G* a: both dampers scale with sqrt(a m*).
+    const Real am = std::sqrt(a * m);
+    const Real vn = n.dot(v);
+    Real Fn = Fel - c.dampN * am * vn;
+    if (clip && Fn < 0) Fn = 0;
+    const Vec3 vt = v - vn * n;
+    const Vec3 Ft = MindlinTangential(hist, n, vt, vs, dt, TangentialStiffness(c.Gstar, a), c.dampT * am, c.mus, load);
+    return {Fn * n + Ft, RollingLoad(c.mur, load)};
+}
+
 /// JKR (Eqs. 12-13) quantities of one pair, in the paper's gamma convention.
 struct Jkr
 {
     Real c = 0;         ///< sqrt(pi gamma / E*), m^(1/2)
-    Real aCrit = 0;     ///< contact radius where d(delta)/da = 0 (end of the branch), m
-    Real deltaCrit = 0; ///< separation where the contact breaks (<= 0), m
+    Real aFold = 0;     ///< contact radius where d(delta)/da = 0, the end of the stable branch, m
+    Real deltaFold = 0; ///< separation at the fold (<= 0), m
+    Real aCut = 0;      ///< EDEM's a_c, m (on the unstable branch, below aFold)
+    Real deltaCut = 0;  ///< EDEM's delta_c (<= 0, just above deltaFold), m: no force below it
 
     /// sqrt(pi gamma / E*) (m^(1/2)) for surface energy gamma (J/m^2) and E* (Pa): Eq. 13's constant,
     /// also kept per material pair (PairCoeffs::jkrC).
@@ -101,22 +142,27 @@ struct Jkr
     {
         c = CohesionConstant(gamma, Estar);
         // d(delta)/da = 2a/R* - c a^(-1/2) = 0  =>  a^(3/2) = c R* / 2.
-        aCrit = std::pow(0.5 * c * Rstar, 2.0 / 3.0);
-        deltaCrit = aCrit * aCrit / Rstar - 2.0 * c * std::sqrt(aCrit);
+        aFold = std::pow(0.5 * c * Rstar, 2.0 / 3.0);
+        deltaFold = aFold * aFold / Rstar - 2.0 * c * std::sqrt(aFold);
+        // EDEM's documented range of the force (Altair EDEM, "Hertz-Mindlin with JKR"):
+        // a_c = [9 pi gamma R*^2 / (2 E*) (3/4 - 1/sqrt 2)]^(1/3), delta_c = a_c^2/R* - sqrt(4 pi gamma a_c
+        // / E*). It is 0.35 % short of the fold, so the stable branch covers all of [delta_c, 0].
+        aCut = std::cbrt(4.5 * kPi * gamma * Rstar * Rstar / Estar * (0.75 - std::sqrt(0.5)));
+        deltaCut = aCut * aCut / Rstar - 2.0 * c * std::sqrt(aCut);
     }
 
-    /// Contact radius a(delta) on the stable branch a >= aCrit, for delta >= deltaCrit (m).
+    /// Contact radius a(delta) on the stable branch a >= aFold, for delta >= deltaFold (m).
     Real ContactRadius(Real delta, Real Rstar) const
     {
-        const Real s = std::max(RootOfA(delta, c, Rstar, 0.0), std::sqrt(aCrit));
+        const Real s = std::max(RootOfA(delta, c, Rstar, 0.0), std::sqrt(aFold));
         return s * s;
     }
 
     /// s = sqrt(a) (m^(1/2)) on the stable branch: the root of f(s) = s^4/R* - 2 c s - delta right of
-    /// the fold f'(s) = 0 (Eq. 13 in s), for delta >= deltaCrit. Newton starts from `guess`, a
+    /// the fold f'(s) = 0 (Eq. 13 in s), for delta >= deltaFold. Newton starts from `guess`, a
     /// contact's root of the step before, when that lies right of the fold (two or three steps
-    /// instead of five to seven), else from a point right of the root. Below sqrt(aCrit) only where
-    /// delta is within round-off of deltaCrit; callers clamp there.
+    /// instead of five to seven), else from a point right of the root. Below sqrt(aFold) only where
+    /// delta is within round-off of deltaFold; callers clamp there.
     static Real RootOfA(Real delta, Real c, Real Rstar, Real guess)
     {
         // Solved as g(s) = R* f(s) = s^4 - 2 c R* s - R* delta, one division per Newton step. g is

@@ -229,6 +229,9 @@ inline Real BeginStepSphere(ParticleStore& p, std::size_t c, const Vec3& gravity
     s.x = x;
     s.v = vc;
     s.w = wc;
+    // The drift's own velocities, exact for a lone sphere: they advance the tangential springs.
+    s.vm = v;
+    s.wm = L * invI;
     p.spherePosition[k] = x;
     return reference.empty() ? 0.0 : (x - reference[k]).squaredNorm();
 }
@@ -272,18 +275,31 @@ Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std
                                                                 p.orientation[c].toRotationMatrix())
                                               : Vec3(p.angularMomentum[c] + h * p.torque[c]);
         p.angularMomentum[c] = L;
-        // Drift dt.
+        // Drift dt. The angular velocity over the drift (for the tangential springs' lever term):
+        // L / I for an isotropic clump, else the mean of its values at the start and end
+        // orientations (trapezoidal: second order).
         p.position[c] += dt * p.velocity[c];
-        const Quat q = iso ? RotateIsotropic(p.orientation[c], L * p.invInertia[c][0], dt)
-                           : BodyRotation(p.orientation[c], L, p.invInertia[c], p.symmetryAxis[c], dt);
+        Vec3 wMid;
+        Quat q;
+        if (iso)
+        {
+            wMid = L * p.invInertia[c][0];
+            q = RotateIsotropic(p.orientation[c], wMid, dt);
+        }
+        else
+        {
+            wMid = AngularVelocityR(p, c, L, p.orientation[c].toRotationMatrix());
+            q = BodyRotation(p.orientation[c], L, p.invInertia[c], p.symmetryAxis[c], dt);
+        }
         p.orientation[c] = q;
         // One rotation matrix serves the predicted angular velocity and the sphere positions.
         const Mat3 R = q.toRotationMatrix();
+        if (!iso) wMid = 0.5 * (wMid + AngularVelocityR(p, c, L, R));
         // Contact velocities predicted to the end of the step with the last accelerations.
         p.contactVelocity[c] = p.velocity[c] + h * a;
         const Vec3 Lk = KickedMomentumR(p, c, L, h, R);
         p.contactAngularVelocity[c] = iso ? Vec3(Lk * p.invInertia[c][0]) : AngularVelocityR(p, c, Lk, R);
-        worst = std::max(worst, p.UpdateClumpSpheres(c, reference, R));
+        worst = std::max(worst, p.DriftClumpSpheres(c, reference, R, wMid, dt));
     }
     return worst;
 }

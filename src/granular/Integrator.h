@@ -6,9 +6,12 @@
 // 1997): exact rotations about body axes x (dt/2), y (dt/2), z (dt), y (dt/2), x (dt/2). It keeps
 // L exactly in free flight and is time-reversible (second order). Spheres rotate in one exact step,
 // and clumps symmetric about a body axis (sphere chains) by the exact free-body solution.
-// Velocity-dependent contact terms (damping, tangential spring increments) at step n+1 see the
-// predicted velocity v* = v(n+1/2) + dt/2 a(n), which differs from v(n+1) by O(dt^2) instead of the
-// O(dt) of v(n+1/2) alone; this keeps strongly damped contacts (e = 0.1) on their nominal restitution.
+// The dampers at step n+1 see the predicted velocity v* = v(n+1/2) + dt/2 a(n), which differs from
+// v(n+1) by O(dt^2) instead of the O(dt) of v(n+1/2) alone; this keeps strongly damped contacts
+// (e = 0.1) on their nominal restitution. The tangential springs advance with the velocities the drift
+// moved the spheres with (v(n+1/2) and the chord of each sphere's arm), so a spring and the positions
+// move together: the sticking oscillation is integrated like the normal one, to second order without
+// numerical damping (with v* it would lose amplitude at a damping ratio of about omega_t dt / 4).
 // The per-clump work of a step is fused into two passes (BeginStep, EndStep) to read memory once.
 #pragma once
 

@@ -73,6 +73,11 @@ std::uint32_t ParticleStore::AddClump(const ClumpTemplate& tpl, TemplateId tid, 
         sphereKinematics.push_back({});
     }
     UpdateClumpSpheres(c, {});
+    for (std::uint32_t k = firstSphere[c]; k < firstSphere[c] + sphereCount[c]; ++k)
+    {
+        sphereKinematics[k].vm = sphereKinematics[k].v;
+        sphereKinematics[k].wm = sphereKinematics[k].w;
+    }
     return c;
 }
 
@@ -104,6 +109,24 @@ Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& r
         if (!reference.empty()) worst = std::max(worst, (x - reference[k]).squaredNorm());
     }
     return worst;
+}
+
+Real ParticleStore::DriftClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R,
+                                      const Vec3& wMid, Real dt)
+{
+    const std::uint32_t first = firstSphere[c], count = sphereCount[c];
+    const Real invDt = 1.0 / dt;
+    for (std::uint32_t k = first; k < first + count; ++k)
+    {
+        // The record still holds the arm the drift started from (the last refresh was at the same
+        // orientation, a periodic wrap moves no arm). The chord over dt, not w x arm, is the
+        // displacement the position made: exact for any turn.
+        SphereKinematics& s = sphereKinematics[k];
+        const Vec3 arm = centred[c] ? Vec3::Zero() : Vec3(R * sphereOffset[k]);
+        s.vm = velocity[c] + (arm - s.arm) * invDt;
+        s.wm = wMid;
+    }
+    return UpdateClumpSpheres(c, reference, R);
 }
 
 std::size_t ParticleStore::FirstNonFinite() const

@@ -10,7 +10,8 @@ namespace grit
 {
 
 /// What the contact loops read of one sphere, packed so a pair touches two records only. Filled
-/// each step from the owner's state (position after the drift, predicted contact velocities).
+/// each step from the owner's state (position after the drift, predicted contact velocities, and the
+/// mid-step velocities the drift moved it with, which advance the tangential springs).
 struct SphereKinematics
 {
     Vec3 x = Vec3::Zero();   ///< world centre, m
@@ -22,6 +23,8 @@ struct SphereKinematics
     MaterialId material = 0;
     std::uint32_t owner = 0;
     bool centred = true; ///< arm is zero (a lone sphere at its clump's COM)
+    Vec3 vm = Vec3::Zero(); ///< the centre's displacement over the last drift / dt, m/s
+    Vec3 wm = Vec3::Zero(); ///< owner's angular velocity over the last drift (mid-step), rad/s
 };
 
 /// Hot per-clump arrays (state and accumulators) apart from cold bookkeeping, and per-sphere arrays.
@@ -87,6 +90,11 @@ struct ParticleStore
     Real UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference);
     /// The same with the clump's rotation matrix R (body to world) already at hand.
     Real UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R);
+    /// UpdateClumpSpheres after a drift of `dt` (s) with COM velocity velocity[c] and mid-step angular
+    /// velocity `wMid` (rad/s, world): also sets each record's vm to the centre's exact displacement
+    /// over the drift / dt (from the arm before and after it) and wm to wMid.
+    Real DriftClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R, const Vec3& wMid,
+                           Real dt);
 };
 
 /// True when principal moments I (kg m^2) are exactly equal (a sphere, or a clump made so).

@@ -157,6 +157,8 @@ void GranularWorld::Prepare()
     ResetContactVelocities(mParticles);
     mParticles.UpdateSpherePositions();
     Rebuild();
+    // The forces of the state as it is: no time has passed, so the tangential springs do not advance.
+    mSpringDt = 0;
     ComputeForces();
     mDirty = false;
 }
@@ -408,7 +410,7 @@ namespace
 struct Chunk
 {
     Real overlap[kChunk], Rs[kChunk], ms[kChunk], roll[kChunk], leverI[kChunk], leverJ[kChunk];
-    Vec3 normal[kChunk], vrel[kChunk], force[kChunk];
+    Vec3 normal[kChunk], vrel[kChunk], vspring[kChunk], force[kChunk];
     std::uint32_t pair[kChunk];
 
     void SetFar(std::size_t q)
@@ -416,6 +418,7 @@ struct Chunk
         overlap[q] = kFar;
         normal[q] = Vec3::UnitZ();
         vrel[q].setZero();
+        vspring[q].setZero();
         Rs[q] = ms[q] = 1;
         pair[q] = 0;
     }
@@ -427,6 +430,7 @@ struct Chunk
         b.overlap = overlap;
         b.normal = normal;
         b.relativeVelocity = vrel;
+        b.springVelocity = vspring;
         b.Rstar = Rs;
         b.mstar = ms;
         b.pair = pair;
@@ -518,6 +522,7 @@ template <int kHistory> void GranularWorld::PairForces()
                     ch.leverI[m] = li;
                     ch.leverJ[m] = lj;
                     ch.vrel[m] = (A.v - B.v) - (li * A.w + lj * B.w).cross(nrm);
+                    ch.vspring[m] = (A.vm - B.vm) - (li * A.wm + lj * B.wm).cross(nrm);
                     ch.overlap[m] = delta;
                     ch.normal[m] = nrm;
                     ch.Rs[m] = A.r * B.r / reach;
@@ -531,7 +536,7 @@ template <int kHistory> void GranularWorld::PairForces()
                     PrefetchRecord<1>(&mPairResult[mPairSlot[k]]);
                     index[m++] = std::uint32_t(k);
                 }
-                ContactBatch batch = ch.Batch(m, mDt, mMaterials.AllPairs().data());
+                ContactBatch batch = ch.Batch(m, mSpringDt, mMaterials.AllPairs().data());
                 batch.history = history;
                 batch.touching = touching;
                 mModel->Compute(batch);
@@ -675,13 +680,14 @@ void GranularWorld::ComputeWallForces()
                 ch.leverI[q] = li;
                 mWallContacts.point[k] = A.x - li * g.normal;
                 ch.vrel[q] = A.v - (li * A.w).cross(g.normal) - g.velocity;
+                ch.vspring[q] = A.vm - (li * A.wm).cross(g.normal) - g.velocity;
                 ch.overlap[q] = g.overlap;
                 ch.normal[q] = g.normal;
                 ch.Rs[q] = A.r; // a flat wall has infinite radius: R* = r
                 ch.ms[q] = P.mass[A.owner];
                 ch.pair[q] = std::uint32_t(A.material * nmat + wall.material);
             }
-            ContactBatch batch = ch.Batch(e - b, mDt, mMaterials.AllPairs().data());
+            ContactBatch batch = ch.Batch(e - b, mSpringDt, mMaterials.AllPairs().data());
             batch.history = mWallContacts.history.data() + b * std::size_t(mWallContacts.historySize);
             batch.touching = mWallContacts.touching.data() + b;
             mModel->Compute(batch);
@@ -748,6 +754,7 @@ void GranularWorld::Reduce()
 void GranularWorld::Step(std::size_t steps)
 {
     if (mDirty) Prepare();
+    mSpringDt = mDt;
     const Real h = 0.5 * mDt;
     for (std::size_t s = 0; s < steps; ++s)
     {

@@ -80,9 +80,10 @@ TEST_CASE("The wheel resting on a small bed with the slider free carries its wei
     REQUIRE(rigid.Mass(rig.Wheel()) * 9.81 == Approx(980.33).epsilon(1e-4));
     Real sum = 0;
     int n = 0;
-    // The wheel bounces on the soil at about 10 Hz while it decays; a window mean is off by
-    // m dv / T (dv the change of vertical speed across it), so the window spans 0.3 ... 0.6 s.
-    const int steps = int(0.6 / bed.soil->TimeStep());
+    // The wheel bounces on the soil while it decays (about 10 Hz at first, then a slower sway of the
+    // bed of about 1.5 Hz that its friction damps over seconds); a window mean is off by m dv / T
+    // (dv the change of vertical speed across it), so the window spans 0.6 ... 1.2 s.
+    const int steps = int(1.2 / bed.soil->TimeStep());
     for (int k = 0; k < steps; ++k)
     {
         rig.Step();

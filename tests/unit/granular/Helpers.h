@@ -70,9 +70,11 @@ struct OneContact
 
 /// Runs `model` on a single contact with pair coefficients `c`: overlap delta (m), unit normal n,
 /// relative velocity v (m/s), R* (m), m* (kg), time step dt (s); `hist` holds the model's
-/// HistorySize() values and is updated in place.
+/// HistorySize() values and is updated in place. `vs` is the mid-step relative velocity the spring
+/// advances with (m/s; null: v).
 inline OneContact ComputeOne(const ContactModel& model, const PairCoeffs& c, Real delta, const Vec3& n,
-                             const Vec3& v, Real Rstar, Real mstar, Real dt, Real* hist)
+                             const Vec3& v, Real Rstar, Real mstar, Real dt, Real* hist,
+                             const Vec3* vs = nullptr)
 {
     const std::uint32_t pair = 0;
     std::uint8_t touching = 0;
@@ -83,6 +85,7 @@ inline OneContact ComputeOne(const ContactModel& model, const PairCoeffs& c, Rea
     b.overlap = &delta;
     b.normal = &n;
     b.relativeVelocity = &v;
+    b.springVelocity = vs;
     b.Rstar = &Rstar;
     b.mstar = &mstar;
     b.pair = &pair;

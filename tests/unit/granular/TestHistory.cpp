@@ -9,7 +9,7 @@ using namespace grit::test;
 TEST_CASE("A sphere held by static and rolling friction does not creep through rebuilds", "[history]")
 {
     const std::size_t every = GENERATE(1, 7);
-    const Real r = 0.01, E = 1e8, nu = 0.25, rho = 2500, mu = 0.5, mur = 0.4, g = 9.81;
+    const Real r = 0.01, E = 1e8, nu = 0.25, rho = 2500, mu = 0.5, mur = 0.6, g = 9.81;
     WorldSettings ws;
     ws.gravity = Vec3(0, 0, -g);
     ws.rebuildEvery = every;
@@ -25,8 +25,9 @@ TEST_CASE("A sphere held by static and rolling friction does not creep through r
     w.SetTimeStepFraction(0.2);
     w.Step(std::size_t(0.05 / w.TimeStep())); // settle
     const Real mass = w.Particles().mass[0];
-    // A pull through the centre at 60 % of the sliding limit; its rolling moment F r is below
-    // mu_r F_n r, so rolling friction holds the spin and the tangential spring holds the slide.
+    // A pull through the centre at 60 % of the sliding limit, applied at once: the tangential spring
+    // overshoots by a third (e = 0.3) before it settles. Its rolling moment, F r with the overshoot,
+    // stays below mu_r F_n r, so rolling friction holds the spin and the spring holds the slide.
     const Real F = 0.6 * mu * mass * g;
     w.Particles().externalForce[0] = Vec3(F, 0, 0);
     const std::size_t n = std::size_t(0.05 / w.TimeStep());

@@ -1,5 +1,5 @@
 // Golden files for every built-in contact model: one contact driven through a fixed scripted history
-// (loading, tangential reversals, sliding, separation, JKR necking) and every output of every step
+// (loading, tangential reversals, sliding, separation, JKR attraction across the gap) and every output of every step
 // compared with tests/golden/contact/<model>.csv. The analytic tests prove the laws; these catch any
 // change of a model's numbers, intended or not. Regenerate on purpose only, with tools/regen_golden
 // (it sets GRIT_WRITE_GOLDEN=1, and this test then writes the files instead of comparing).
@@ -48,7 +48,7 @@ std::vector<std::vector<Real>> Run(const ContactModel& model)
     for (int k = 0; k < kSteps; ++k)
     {
         // Overlap rises to 20 um, then opens to a 60 um gap, past JKR's reach for this pair (33 um):
-        // the JKR neck holds well into the gap and then breaks. The normal tilts slowly; the tangential
+        // the JKR attraction acts across the gap until delta_c. The normal tilts slowly; the tangential
         // velocity turns and reverses, so the spring loads, slides at the Coulomb limit and unloads.
         const Real delta = 2e-5 * std::sin(kPi * k / 50.0) - (k > 50 ? 1.5e-6 * (k - 50) : 0.0);
         const Real th = 0.01 * k;
@@ -56,7 +56,9 @@ std::vector<std::vector<Real>> Run(const ContactModel& model)
         const Vec3 tangent1(std::cos(th), 0, -std::sin(th)), tangent2 = Vec3::UnitY();
         const Vec3 v = -0.05 * std::cos(kPi * k / 50.0) * n + 0.03 * std::cos(0.2 * k) * tangent1 +
                        0.02 * std::sin(0.15 * k) * tangent2;
-        const OneContact r = ComputeOne(model, c, delta, n, v, Rstar, mstar, kDt, hist.data());
+        // The mid-step velocity the spring advances with differs from the predicted one the dampers see.
+        const Vec3 vs = v + 0.004 * std::sin(0.3 * k) * tangent1;
+        const OneContact r = ComputeOne(model, c, delta, n, v, Rstar, mstar, kDt, hist.data(), &vs);
         std::vector<Real> row = {Real(k),     delta,         r.force.x(),     r.force.y(),
                                  r.force.z(), r.rollingLoad, Real(r.touching)};
         row.insert(row.end(), hist.begin(), hist.end());

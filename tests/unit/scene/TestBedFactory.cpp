@@ -127,12 +127,12 @@ TEST_CASE("A saved bed is reused, and one built from another bed section is refu
 
 TEST_CASE("A bed whose settling gains more energy than gravity gives is refused as unstable", "[scene][bed]")
 {
-    // Grains settling from rest can gain no more kinetic energy than their fall releases. Half the
+    // Grains settling from rest can gain no more kinetic energy than their fall releases. 0.7 of the
     // Rayleigh step with restitution 0.1 (strongly damped contacts, whose stable step is shorter in
     // this integrator: docs/granular.md) explodes: the factory must say so, not save the result.
     const auto dir = ScratchDir("bed_unstable");
     const Scene unstable =
-        LoadScene(BedScene(dir, 1, 1, "  time_step_fraction: 0.5", "0.1", "unstable.yaml"));
+        LoadScene(BedScene(dir, 1, 1, "  time_step_fraction: 0.7", "0.1", "unstable.yaml"));
     try
     {
         BuildBed(unstable);
