@@ -29,9 +29,10 @@ struct SavedBed
 
 /// Version of the bed builder, saved in every bed file. It goes up when a change to the building
 /// changes the beds a scene gives, so that beds built before are refused rather than reused.
-/// 1 (not recorded): lattice fill from lo; 2: lattice spanning the box (ninth session, the beds of 1 were
-/// tilted across y).
-constexpr int kBedBuilder = 2;
+/// 1 (not recorded): lattice fill from lo; 2: lattice spanning the box (the beds of 1 were tilted
+/// across y); 3: the contact laws of docs/decisions/0001-tangential-contact-law.md (every bed settles
+/// differently under them).
+constexpr int kBedBuilder = 3;
 
 /// Identity of a saved bed (FNV-1a over its builder, particles and surface), as 16 hex digits:
 /// checkpoints and results carry it, so that a run is not resumed on a bed rebuilt since.
