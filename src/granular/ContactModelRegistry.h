@@ -15,8 +15,8 @@ namespace grit
 {
 
 /// ABI version an external plugin library must report; bump on any change to ContactModel or
-/// ContactBatch layout.
-constexpr int kPluginAbiVersion = 1;
+/// ContactBatch layout. 2: ContactBatch::springVelocity.
+constexpr int kPluginAbiVersion = 2;
 
 using ContactModelFactory = NamedRegistry<ContactModel>::Factory;
 
