@@ -116,6 +116,36 @@ template <int K> inline void SubFlow(Real h, const Vec3& invI, Quat& q, Vec3& pi
 
 inline Quat RotateIsotropic(const Quat& q0, const Vec3& w, Real dt);
 
+// Column k of the rotation matrix of unit quaternion q: body axis k in the world frame.
+inline Vec3 BodyAxis(const Quat& q, int k)
+{
+    const Real w = q.w(), x = q.x(), y = q.y(), z = q.z();
+    switch (k)
+    {
+    case 0:
+        return Vec3(1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y));
+    case 1:
+        return Vec3(2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x));
+    default:
+        return Vec3(2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y));
+    }
+}
+
+// The mean of the angular velocity at body orientations q0 and q1 (rotation matrix R1) for world
+// angular momentum L: the lever term of the tangential springs over a drift (trapezoidal, second
+// order). A body symmetric about axis k has omega = L / I_p + (1/I_k - 1/I_p) (e_k . L) e_k, so
+// only its axis is needed at q0.
+[[gnu::always_inline]] inline Vec3 MeanAngularVelocity(const ParticleStore& p, std::size_t c, const Vec3& L,
+                                                       const Quat& q0, const Mat3& R1)
+{
+    const int k = p.symmetryAxis[c];
+    if (k < 0) return 0.5 * (AngularVelocityR(p, c, L, q0.toRotationMatrix()) + AngularVelocityR(p, c, L, R1));
+    const Vec3& invI = p.invInertia[c];
+    const Real ip = invI[(k + 1) % 3], dk = invI[k] - ip;
+    const Vec3 e0 = BodyAxis(q0, k), e1 = R1.col(k);
+    return ip * L + (0.5 * dk) * (e0.dot(L) * e0 + e1.dot(L) * e1);
+}
+
 // Exact free rotation over dt of a body symmetric about body axis K (the other two moments equal,
 // I_p): R(t) = exp(t [L / I_p]x) R0 exp(t [beta e_K]x) with beta = (1/I_K - 1/I_p) pi_K and
 // pi_K = (R0^T L)_K, which is conserved (Landau & Lifshitz, Mechanics, Sec. 33). Both factors are
@@ -279,22 +309,13 @@ Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std
         // L / I for an isotropic clump, else the mean of its values at the start and end
         // orientations (trapezoidal: second order).
         p.position[c] += dt * p.velocity[c];
-        Vec3 wMid;
-        Quat q;
-        if (iso)
-        {
-            wMid = L * p.invInertia[c][0];
-            q = RotateIsotropic(p.orientation[c], wMid, dt);
-        }
-        else
-        {
-            wMid = AngularVelocityR(p, c, L, p.orientation[c].toRotationMatrix());
-            q = BodyRotation(p.orientation[c], L, p.invInertia[c], p.symmetryAxis[c], dt);
-        }
+        const Quat q0 = p.orientation[c];
+        const Quat q = iso ? RotateIsotropic(q0, L * p.invInertia[c][0], dt)
+                           : BodyRotation(q0, L, p.invInertia[c], p.symmetryAxis[c], dt);
         p.orientation[c] = q;
         // One rotation matrix serves the predicted angular velocity and the sphere positions.
         const Mat3 R = q.toRotationMatrix();
-        if (!iso) wMid = 0.5 * (wMid + AngularVelocityR(p, c, L, R));
+        const Vec3 wMid = iso ? Vec3(L * p.invInertia[c][0]) : MeanAngularVelocity(p, c, L, q0, R);
         // Contact velocities predicted to the end of the step with the last accelerations.
         p.contactVelocity[c] = p.velocity[c] + h * a;
         const Vec3 Lk = KickedMomentumR(p, c, L, h, R);

@@ -89,6 +89,12 @@ Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& r
 
 Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R)
 {
+    return RefreshSpheres(c, reference, R, nullptr, 0.0);
+}
+
+Real ParticleStore::RefreshSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R,
+                                   const Vec3* wMid, Real invDt)
+{
     const std::uint32_t first = firstSphere[c], count = sphereCount[c];
     Real worst = 0;
     for (std::uint32_t k = first; k < first + count; ++k)
@@ -97,6 +103,14 @@ Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& r
         const Vec3 x = position[c] + arm;
         spherePosition[k] = x;
         SphereKinematics& s = sphereKinematics[k];
+        if (wMid)
+        {
+            // After a drift: the record still holds the arm the drift started from (the last
+            // refresh was at the same orientation; a periodic wrap moves no arm). The chord over dt,
+            // not w x arm, is the displacement the position made: exact for any turn.
+            s.vm = velocity[c] + (arm - s.arm) * invDt;
+            s.wm = *wMid;
+        }
         s.x = x;
         s.r = sphereRadius[k];
         s.arm = arm;
@@ -114,19 +128,7 @@ Real ParticleStore::UpdateClumpSpheres(std::size_t c, const std::vector<Vec3>& r
 Real ParticleStore::DriftClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R,
                                       const Vec3& wMid, Real dt)
 {
-    const std::uint32_t first = firstSphere[c], count = sphereCount[c];
-    const Real invDt = 1.0 / dt;
-    for (std::uint32_t k = first; k < first + count; ++k)
-    {
-        // The record still holds the arm the drift started from (the last refresh was at the same
-        // orientation, a periodic wrap moves no arm). The chord over dt, not w x arm, is the
-        // displacement the position made: exact for any turn.
-        SphereKinematics& s = sphereKinematics[k];
-        const Vec3 arm = centred[c] ? Vec3::Zero() : Vec3(R * sphereOffset[k]);
-        s.vm = velocity[c] + (arm - s.arm) * invDt;
-        s.wm = wMid;
-    }
-    return UpdateClumpSpheres(c, reference, R);
+    return RefreshSpheres(c, reference, R, &wMid, 1.0 / dt);
 }
 
 std::size_t ParticleStore::FirstNonFinite() const

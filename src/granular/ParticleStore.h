@@ -95,6 +95,10 @@ struct ParticleStore
     /// over the drift / dt (from the arm before and after it) and wm to wMid.
     Real DriftClumpSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R, const Vec3& wMid,
                            Real dt);
+
+private:
+    Real RefreshSpheres(std::size_t c, const std::vector<Vec3>& reference, const Mat3& R, const Vec3* wMid,
+                        Real invDt);
 };
 
 /// True when principal moments I (kg m^2) are exactly equal (a sphere, or a clump made so).
