@@ -4,6 +4,8 @@
 #include "core/Parallel.h"
 #include "coupling/MeshWall.h"
 #include "io/Checkpoint.h"
+#include "io/H5.h"
+#include "io/OutputLock.h"
 #include "scene/Simulation.h"
 
 #include <chrono>
@@ -83,6 +85,33 @@ void InstallStopHandlers()
 RunOutcome RunScene(const RunOptions& opt)
 {
     const auto t0 = std::chrono::steady_clock::now();
+    // The output folder: -o, else grit-out, or for a resume the checkpoint's own folder (a copied
+    // run folder resumes into itself). One writer at a time; an existing result is replaced only
+    // when asked.
+    const bool resuming = !opt.resume.empty();
+    std::filesystem::path dir = opt.outDir;
+    if (dir.empty())
+        dir = resuming ? std::filesystem::absolute(opt.resume).parent_path() : std::filesystem::path("grit-out");
+    Require(!std::filesystem::exists(dir) || std::filesystem::is_directory(dir), "-o ", dir.string(),
+            ": exists and is not a folder");
+    std::filesystem::create_directories(dir);
+    const OutputLock lock(dir.string());
+    const std::filesystem::path resultFile = dir / "result.h5";
+    if (!resuming && !opt.force && std::filesystem::exists(resultFile))
+    {
+        std::string status = "unreadable";
+        try
+        {
+            h5::File f(resultFile.string(), h5::Mode::ReadOnly);
+            if (h5::HasAttr(f.Id(), "status")) status = h5::GetAttrString(f.Id(), "status");
+        }
+        catch (const std::exception&)
+        {
+        }
+        Fail("-o ", dir.string(), ": ", resultFile.string(), " exists (status: ", status,
+             "); pass --force to replace it, --resume ", (dir / "checkpoint.h5").string(),
+             " to continue its run, or choose another folder");
+    }
     Scene scene = LoadScene(opt.scene, opt.overrides);
     const int threads = opt.threads > 0 ? opt.threads : scene.solver.threads;
     if (threads > 0) SetThreadCount(threads);
@@ -100,8 +129,7 @@ RunOutcome RunScene(const RunOptions& opt)
     progress.Done();
 
     RunOutcome out;
-    const std::filesystem::path dir(opt.outDir);
-    out.resultPath = (dir / "result.h5").string();
+    out.resultPath = std::filesystem::absolute(resultFile).string();
     out.checkpointPath = (dir / "checkpoint.h5").string();
     out.table.columns = sim.Columns();
     std::unique_ptr<ResultFile> result;
@@ -113,6 +141,7 @@ RunOutcome RunScene(const RunOptions& opt)
     { return priorWall + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     // The bed's fingerprint, for the result, every checkpoint and a resume's check.
     const std::string bed = sim.Bed() ? BedFingerprint(*sim.Bed()) : std::string();
+    std::string runId = NewRunId();
     if (!opt.resume.empty())
     {
         CheckpointData cp = ReadCheckpoint(opt.resume);
@@ -137,13 +166,24 @@ RunOutcome RunScene(const RunOptions& opt)
         {
             Fail("checkpoint '", opt.resume, "': ", e.what());
         }
-        out.resultPath = cp.resultPath;
+        // The rows come from the folder's result, which must be the checkpoint's run (a folder
+        // written again since, or another run's copy, would mix two runs' rows).
+        Require(std::filesystem::exists(out.resultPath), opt.resume, ": its run's result, ", out.resultPath,
+                ", is not there (resume into the folder holding the run's result.h5, with -o)");
+        {
+            h5::File f(out.resultPath, h5::Mode::ReadOnly);
+            const std::string id = h5::HasAttr(f.Id(), "run_id") ? h5::GetAttrString(f.Id(), "run_id") : "";
+            Require(id == cp.runId, opt.resume, ": the checkpoint is of run ", cp.runId, ", but ", out.resultPath,
+                    " is of ", id.empty() ? std::string("a run without an id") : "run " + id,
+                    " (the folder was written by another run since): run the case again from the start");
+        }
+        runId = cp.runId;
         out.checkpointPath = opt.resume;
         priorWallKnown = cp.wallSeconds >= 0;
         priorWall = priorWallKnown ? cp.wallSeconds : 0.0;
-        result = std::make_unique<ResultFile>(cp.resultPath, sim.Columns(), cp.records, sim.StepCount());
+        result = std::make_unique<ResultFile>(out.resultPath, sim.Columns(), cp.records, sim.StepCount());
         // The rows before the checkpoint come back from the result file for the summary.
-        h5::File f(cp.resultPath, h5::Mode::ReadOnly);
+        h5::File f(out.resultPath, h5::Mode::ReadOnly);
         h5::Handle ts = h5::OpenGroup(f.Id(), "timeseries");
         std::vector<std::vector<Real>> cols;
         for (const auto& c : sim.Columns())
@@ -159,6 +199,7 @@ RunOutcome RunScene(const RunOptions& opt)
     else
     {
         RunInfo info;
+        info.runId = runId;
         info.sceneFile = scene.file;
         info.sceneText = scene.resolvedText;
         info.threads = GetThreadCount();
@@ -210,8 +251,9 @@ RunOutcome RunScene(const RunOptions& opt)
             {
                 sim.RequireFiniteState();
                 result->Flush();
-                WriteCheckpoint(out.checkpointPath,
-                                Capture(sim, bed, result->Path(), result->Records(), runWall()));
+                CheckpointData cp = Capture(sim, bed, out.resultPath, result->Records(), runWall());
+                cp.runId = runId;
+                WriteCheckpoint(out.checkpointPath, cp);
                 checkpointStep = step;
             }
             if (stop)

@@ -22,13 +22,17 @@ namespace grit
 namespace
 {
 const char* kRunHelp =
-    "usage: grit run SCENE [--set path.to.key=value]... [-o DIR] [--threads N] [--resume CKPT] [--quiet]\n"
+    "usage: grit run SCENE [--set path.to.key=value]... [-o DIR] [--threads N] [--resume CKPT] [--force]\n"
+    "                [--quiet]\n"
     "  Runs a scene file: builds (or loads) its bed, steps to solver.end_time (or the wheel's\n"
     "  solver.end_wheel_x), and writes DIR/result.h5 (timeseries, snapshots, summary; default DIR\n"
     "  grit-out), DIR/result.xmf for ParaView and DIR/checkpoint.h5 (every output.checkpoint_every\n"
-    "  steps and on SIGINT/SIGTERM). --resume continues from a checkpoint, bitwise as if never stopped\n"
-    "  (same scene and --set values). Exit codes: 0 done, 1 an expectation failed, 2 bad command line,\n"
-    "  3 bad input, 4 run failed, 130/143 stopped by SIGINT/SIGTERM (checkpoint written).";
+    "  steps and on SIGINT/SIGTERM). DIR is locked while the run writes it (DIR/grit.lock): a second\n"
+    "  run into it is refused. An existing DIR/result.h5 is replaced only with --force. --resume\n"
+    "  continues from a checkpoint, bitwise as if never stopped (same scene and --set values), writing\n"
+    "  the result of DIR (default: the checkpoint's folder), which must be the checkpoint's run.\n"
+    "  Exit codes: 0 done, 1 an expectation failed, 2 bad command line, 3 bad input, 4 run failed,\n"
+    "  130/143 stopped by SIGINT/SIGTERM (checkpoint written).";
 const char* kBedHelp =
     "usage: grit bed SCENE [--set k=v]... [--threads N] [--force]\n"
     "  Builds the scene's bed (bed section) and saves it to bed.file, printing its particle\n"
@@ -52,12 +56,13 @@ const char* kInfoHelp =
 const char* kTestHelp =
     "usage: grit test SCENE... [--set k=v]... [-o DIR] [--threads N]\n"
     "  Runs each scene and checks its expect block, printing expected, got and PASS/FAIL\n"
-    "  for each expectation. Exit 0 when all pass, 1 otherwise.";
+    "  for each expectation, into DIR/<scene name> (default DIR grit-out), replacing earlier results.\n"
+    "  Exit 0 when all pass, 1 otherwise.";
 
 struct Args
 {
     std::vector<std::string> positional, overrides;
-    std::string outDir = "grit-out", resume;
+    std::string outDir, resume; // outDir "": the command's default
     int threads = 0;
     bool quiet = false, force = false, help = false;
 };
@@ -170,6 +175,7 @@ int RunMain(int argc, char** argv)
                        o.outDir = a.outDir;
                        o.threads = a.threads;
                        o.resume = a.resume;
+                       o.force = a.force;
                        o.progress = !a.quiet;
                        const RunOutcome r = RunScene(o);
                        PrintOutcome(r);
@@ -361,9 +367,12 @@ int TestMain(int argc, char** argv)
                 RunOptions o;
                 o.scene = file;
                 o.overrides = a.overrides;
-                o.outDir = (std::filesystem::path(a.outDir) / std::filesystem::path(file).stem()).string();
+                o.outDir = (std::filesystem::path(a.outDir.empty() ? "grit-out" : a.outDir) /
+                            std::filesystem::path(file).stem())
+                               .string();
                 o.threads = a.threads;
                 o.progress = false;
+                o.force = true; // verification runs are scratch: each run replaces the last
                 const RunOutcome r = RunScene(o);
                 std::printf("== %s (%.1f s)\n", file.c_str(), r.wallSeconds);
                 if (r.expectations.empty())

@@ -19,9 +19,10 @@ void WriteReals(hid_t g, const std::string& name, const std::vector<Real>& v)
 }
 
 // Bumped whenever what a checkpoint holds changes, so an old file is refused by name instead of
-// failing on a size. 1: up to the third session (11 reals per wall-contact result, no attribute);
-// 2: 7 reals per wall-contact result.
-constexpr long long kCheckpointFormat = 2;
+// failing on a size. 1: 11 reals per wall-contact result, no attribute; 2: 7 reals per wall-contact
+// result; 3: the run's id (run_id), and the contact laws of docs/decisions/0001 (a state saved under
+// the old laws must not continue under the new ones).
+constexpr long long kCheckpointFormat = 3;
 constexpr int kResultReals = 7;    // force, torqueI, rollI (wall contacts)
 constexpr int kGeometryReals = 10; // overlap, normal, point, velocity
 
@@ -135,6 +136,7 @@ void WriteCheckpoint(const std::string& path, const CheckpointData& d)
         const hid_t root = f.Id();
         h5::SetAttr(root, "scene", d.sceneText);
         h5::SetAttr(root, "result", d.resultPath);
+        h5::SetAttr(root, "run_id", d.runId);
         h5::SetAttr(root, "records", (long long)d.records);
         h5::SetAttr(root, "wall_time_s", Real(d.wallSeconds));
         h5::SetAttr(root, "format", kCheckpointFormat);
@@ -183,6 +185,7 @@ CheckpointData ReadCheckpoint(const std::string& path)
     CheckpointData d;
     d.sceneText = h5::GetAttrString(root, "scene");
     d.resultPath = h5::GetAttrString(root, "result");
+    d.runId = h5::GetAttrString(root, "run_id");
     d.records = std::size_t(h5::GetAttrInt(root, "records"));
     // Optional within format 2: checkpoints of running cases written before it was added still resume.
     d.wallSeconds = h5::HasAttr(root, "wall_time_s") ? h5::GetAttrReal(root, "wall_time_s") : -1.0;

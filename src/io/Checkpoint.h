@@ -12,7 +12,8 @@ namespace grit
 struct CheckpointData
 {
     std::string sceneText;   ///< resolved scene of the run (a resume must use the same)
-    std::string resultPath;  ///< the run's result file
+    std::string resultPath;  ///< the run's result file (absolute path where it was written)
+    std::string runId;       ///< the run's id (NewRunId), also in its result file
     std::size_t records = 0; ///< timeseries rows written up to this point
     /// Wall time (s) the run had taken up to this checkpoint, over all its processes; negative in
     /// a checkpoint written before grit carried it.

@@ -47,6 +47,7 @@ ResultFile::ResultFile(const std::string& path, const std::vector<std::string>& 
     mFile = std::make_unique<h5::File>(path, h5::Mode::Create);
     const hid_t root = mFile->Id();
     h5::SetAttr(root, "scene_file", info.sceneFile);
+    h5::SetAttr(root, "run_id", info.runId);
     h5::SetAttr(root, "scene", info.sceneText);
     h5::SetAttr(root, "grit_version", GritVersion());
     h5::SetAttr(root, "git_commit", GritCommit());

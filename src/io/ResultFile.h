@@ -19,6 +19,7 @@ namespace grit
 struct RunInfo
 {
     std::string sceneFile, sceneText; ///< the scene as given, and its resolved YAML
+    std::string runId;                ///< the run's id (NewRunId), also in its checkpoints
     int threads = 1;
     Real timeStep = 0, rayleighFraction = 0; ///< s, and as a fraction of the Rayleigh step
     std::string bed;                         ///< BedFingerprint of the run's bed (empty: none)

@@ -3,7 +3,7 @@
 # h5py (check_layout.py). usage: layout_test.sh GRIT SOURCE_DIR WORK_DIR
 set -euo pipefail
 grit="$1"; src="$2"; work="$3"
-rm -rf "$work/drop" "$work/wheel"; mkdir -p "$work"
+rm -rf "$work/drop" "$work/wheel" "$work/coarse" "$work/blown" "$work/long"; mkdir -p "$work"
 "$grit" run "$src/tests/scenes/chung_ooi_2_al_plane.yaml" -o "$work/drop" --quiet --set output.snapshot_every=100
 /usr/bin/python3 "$src/tests/scripts/check_layout.py" "$work/drop/result.h5"
 # A given time step beyond the Rayleigh step runs, with a warning naming the scene and the key.

@@ -10,7 +10,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <functional>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <limits>
 
 using namespace grit;
@@ -69,6 +72,7 @@ RunOutcome StoppedAndResumed(const RunOptions& whole, const std::filesystem::pat
     REQUIRE(stopped.interrupted);
     REQUIRE(stopped.steps == at);
     RunOptions second = whole;
+    second.outDir = first.outDir;
     second.resume = stopped.checkpointPath;
     const RunOutcome resumed = RunScene(second);
     REQUIRE(resumed.exitCode == 0);
@@ -123,7 +127,7 @@ TEST_CASE("A wheel run stopped at a checkpoint and resumed equals the uninterrup
     CHECK(wallAtStop <= b1.wallSeconds);
 
     RunOptions second = whole;
-    second.outDir = (dir / "elsewhere").string(); // ignored: the checkpoint names its result file
+    second.outDir.clear(); // a resume without -o continues the checkpoint's folder
     second.resume = b1.checkpointPath;
     const RunOutcome b2 = RunScene(second);
     REQUIRE(b2.exitCode == 0);
@@ -214,7 +218,7 @@ TEST_CASE("A checkpoint of another format is refused by name, not by a size", "[
         REQUIRE(h5::HasAttr(f.Id(), "format"));
         H5Adelete(f.Id(), "format");
     }
-    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("has format 1, this grit reads format 2") &&
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("has format 1, this grit reads format 3") &&
                                            Catch::Contains("written by an older grit"));
 }
 
@@ -229,6 +233,7 @@ TEST_CASE("An input error found part way through a run names the scene and keeps
     o.overrides = {"variables.bed_dir=" + (dir / "beds").string(), "wheel.driver.settings.omega=1e300"};
     o.outDir = (dir / "out").string();
     o.progress = false;
+    o.force = true; // run twice into one folder
     CHECK_THROWS_AS(RunScene(o), GritError);
     CHECK_THROWS_WITH(RunScene(o),
                       Catch::StartsWith(o.scene + ": mesh wall: pose and velocities must be finite") &&
@@ -378,6 +383,7 @@ TEST_CASE("A run that blows up fails naming the particle, keeping its rows and i
     o.overrides = {"gravity=[0,0,1e157]", "output.checkpoint_every=10"};
     o.outDir = (dir / "out").string();
     o.progress = false;
+    o.force = true; // run twice into one folder
     CHECK_THROWS_AS(RunScene(o), NumericalFailure);
     std::string message;
     try
@@ -409,4 +415,105 @@ TEST_CASE("A run that blows up fails naming the particle, keeping its rows and i
     o.resume = (dir / "out" / "checkpoint.h5").string();
     CHECK_THROWS_WITH(RunScene(o),
                       Catch::Contains("by the end of step 25") && Catch::Contains("holds step 20"));
+}
+
+namespace
+{
+// Bytes of a file, to show it untouched.
+std::string Bytes(const std::filesystem::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string Status(const std::string& result)
+{
+    h5::File f(result, h5::Mode::ReadOnly);
+    return h5::GetAttrString(f.Id(), "status");
+}
+} // namespace
+
+TEST_CASE("A second run into a folder with a result is refused unless --force, leaving it untouched",
+          "[app][output]")
+{
+    const auto dir = ScratchDir("run-existing");
+    RunOptions o;
+    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    const RunOutcome first = RunScene(o);
+    REQUIRE(first.exitCode == 0);
+    const std::string before = Bytes(first.resultPath);
+    CHECK_THROWS_WITH(RunScene(o), Catch::Contains("result.h5 exists (status: finished)") &&
+                                       Catch::Contains("--force") && Catch::Contains("--resume"));
+    CHECK(Bytes(first.resultPath) == before);
+    o.force = true;
+    CHECK(RunScene(o).exitCode == 0);
+    CHECK(Status(first.resultPath) == "finished");
+}
+
+TEST_CASE("A folder being written is locked: a second writer is refused, a dead writer's lock is taken over",
+          "[app][output]")
+{
+    const auto dir = ScratchDir("run-lock");
+    RunOptions o;
+    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    o.force = true;
+    const RunOutcome first = RunScene(o);
+    REQUIRE(first.exitCode == 0);
+    CHECK_FALSE(std::filesystem::exists(dir / "out" / "grit.lock")); // released at the end
+    const std::string before = Bytes(first.resultPath);
+    char host[256] = {};
+    gethostname(host, sizeof host - 1);
+    // A live writer: this process itself, as another grit would be.
+    WriteText(dir / "out", "grit.lock", std::to_string(getpid()) + " " + host + "\n");
+    CHECK_THROWS_WITH(RunScene(o), Catch::Contains("is being written by process " + std::to_string(getpid())) &&
+                                       Catch::Contains("grit.lock"));
+    CHECK(Bytes(first.resultPath) == before);
+    // A writer that died (SIGKILL, a crash) left its lock: the next run takes it over.
+    const pid_t child = fork();
+    if (child == 0) _exit(0);
+    REQUIRE(child > 0);
+    waitpid(child, nullptr, 0);
+    WriteText(dir / "out", "grit.lock", std::to_string(child) + " " + host + "\n");
+    CHECK(RunScene(o).exitCode == 0);
+    CHECK_FALSE(std::filesystem::exists(dir / "out" / "grit.lock"));
+}
+
+TEST_CASE("A resume writes the folder -o names, which must hold the checkpoint's own run", "[app][output][checkpoint]")
+{
+    const auto dir = ScratchDir("resume-folder");
+    RunOutcome r;
+    RunOptions again = StoppedRun(WriteText(dir, "s.yaml", kMinimalScene), dir, 10, {}, r);
+    const std::string original = Bytes(dir / "out" / "result.h5");
+    // A copy of the run folder resumes into the copy; the original is not touched.
+    std::filesystem::copy(dir / "out", dir / "copy");
+    RunOptions copy = again;
+    copy.outDir = (dir / "copy").string();
+    copy.resume = (dir / "copy" / "checkpoint.h5").string();
+    const RunOutcome resumed = RunScene(copy);
+    CHECK(resumed.exitCode == 0);
+    CHECK(resumed.resultPath == std::filesystem::absolute(dir / "copy" / "result.h5").string());
+    CHECK(Status(resumed.resultPath) == "finished");
+    CHECK(Bytes(dir / "out" / "result.h5") == original);
+    CHECK(Status((dir / "out" / "result.h5").string()) != "finished");
+    // A folder without the run's result is refused.
+    RunOptions elsewhere = again;
+    elsewhere.outDir = (dir / "elsewhere").string();
+    CHECK_THROWS_WITH(RunScene(elsewhere), Catch::Contains("is not there"));
+    // Another run written into the folder since (forced) makes the checkpoint stale: refused, not mixed.
+    std::filesystem::copy_file(dir / "out" / "checkpoint.h5", dir / "stale.h5");
+    RunOptions other = again;
+    other.resume.clear();
+    other.force = true;
+    REQUIRE(RunScene(other).exitCode == 0);
+    const std::string newer = Bytes(dir / "out" / "result.h5");
+    RunOptions stale = again;
+    stale.resume = (dir / "stale.h5").string();
+    stale.outDir = (dir / "out").string();
+    CHECK_THROWS_WITH(RunScene(stale), Catch::Contains("the checkpoint is of run") &&
+                                           Catch::Contains("written by another run since"));
+    CHECK(Bytes(dir / "out" / "result.h5") == newer);
 }
