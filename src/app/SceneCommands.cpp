@@ -39,9 +39,10 @@ const char* kBedHelp =
     "  count, bulk density, surface height, flatness and slopes. An existing file is kept unless\n"
     "  --force. Exit codes as grit run.";
 const char* kCheckHelp =
-    "usage: grit check SCENE [--set k=v]...\n"
+    "usage: grit check SCENE [--set k=v]... [--load-plugins]\n"
     "  Reads and checks a scene (includes, overrides, every key, plugins, mesh files) without\n"
-    "  running it, and prints the resolved scene. Exit 0 when valid, 3 with the first problem.";
+    "  running it, and prints the resolved scene. A contact-model plugin library is checked only\n"
+    "  with --load-plugins (loading it runs its code). Exit 0 when valid, 3 with the first problem.";
 const char* kTrackHelp =
     "usage: grit track SCENE [--set k=v]...\n"
     "  The wheel's track on the scene's saved bed (bed.file must exist; grit bed builds it): the\n"
@@ -64,7 +65,7 @@ struct Args
     std::vector<std::string> positional, overrides;
     std::string outDir, resume; // outDir "": the command's default
     int threads = 0;
-    bool quiet = false, force = false, help = false;
+    bool quiet = false, force = false, help = false, loadPlugins = false;
 };
 
 Args Parse(int argc, char** argv, const char* help)
@@ -106,6 +107,8 @@ Args Parse(int argc, char** argv, const char* help)
             a.quiet = true;
         else if (s == "--force")
             a.force = true;
+        else if (s == "--load-plugins")
+            a.loadPlugins = true;
         else if (!s.empty() && s[0] == '-')
             throw std::invalid_argument("unknown option '" + s + "'");
         else
@@ -220,8 +223,11 @@ int CheckMain(int argc, char** argv)
         {
             for (const auto& file : a.positional)
             {
-                const Scene s = LoadScene(file, a.overrides);
+                const Scene s = LoadScene(file, a.overrides, a.loadPlugins);
                 ValidateMeshes(s);
+                if (!s.pluginLibrary.empty() && !a.loadPlugins)
+                    std::printf("# %s: contact_model.library %s not loaded (--load-plugins checks it)\n",
+                                file.c_str(), s.pluginLibrary.c_str());
                 // Warnings went to stderr as the scene was read; the summary line counts them.
                 const std::string warned = s.warnings.empty()
                                                ? std::string()

@@ -644,14 +644,14 @@ Scene ReadScene(const SceneNode& tree, const std::string& file)
     return s;
 }
 
-Scene LoadScene(const std::string& path, const std::vector<std::string>& overrides)
+Scene LoadScene(const std::string& path, const std::vector<std::string>& overrides, bool loadPlugins)
 {
     SceneNode tree = LoadSceneFile(path);
     for (const auto& o : overrides)
         ApplyOverride(tree, o);
     SubstituteVariables(tree);
     Scene s = ReadScene(tree, path);
-    ValidatePlugins(s);
+    ValidatePlugins(s, loadPlugins);
     for (const std::string& w : s.warnings)
         Log(LogLevel::Warning, w);
     return s;

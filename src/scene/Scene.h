@@ -188,8 +188,10 @@ struct Scene
 };
 
 /// Loads, resolves (includes, `overrides` as path=value, variables) and checks a scene file. Every
-/// problem throws a GritError naming the file, line, column and key path.
-Scene LoadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+/// problem throws a GritError naming the file, line, column and key path. With `loadPlugins` false
+/// a contact-model plugin library is not loaded (its file must exist), so no code of it runs.
+Scene LoadScene(const std::string& path, const std::vector<std::string>& overrides = {},
+                bool loadPlugins = true);
 /// Checks an already resolved tree (`file` names it in messages).
 Scene ReadScene(const SceneNode& root, const std::string& file);
 

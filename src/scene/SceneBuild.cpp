@@ -152,9 +152,10 @@ void AddSceneParticles(const Scene& s, GranularWorld& w)
     }
 }
 
-void ValidatePlugins(const Scene& s)
+void ValidatePlugins(const Scene& s, bool loadLibraries)
 {
-    MakeContactModel(s);
+    // A plugin library's model can be checked only by loading it, which runs its code.
+    if (loadLibraries || s.pluginLibrary.empty()) MakeContactModel(s);
     const JointDriverRegistry joints = MakeBuiltinJointDriverRegistry();
     for (const auto& j : s.joints)
         if (!j.driver.empty())

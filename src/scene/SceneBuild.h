@@ -23,7 +23,9 @@ std::vector<std::vector<std::size_t>> AddSceneWalls(const Scene& s, GranularWorl
 /// The listed particles, in order (clump index = list index when added first).
 void AddSceneParticles(const Scene& s, GranularWorld& w);
 /// Builds every plugin the scene names once, so bad plugin settings fail before a run starts.
-void ValidatePlugins(const Scene& s);
+/// With `loadLibraries` false a contact model from a plugin library is not checked: loading the
+/// library would run its code.
+void ValidatePlugins(const Scene& s, bool loadLibraries = true);
 /// Loads every mesh file the scene names (walls, wheel, ground, bodies), so that `grit check` refuses
 /// an unreadable or empty one as a run would, naming the scene file and the key.
 void ValidateMeshes(const Scene& s);

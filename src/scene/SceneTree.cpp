@@ -38,8 +38,16 @@ std::string SceneNode::Where() const
 
 namespace
 {
-SceneNode Convert(const YAML::Node& y, const std::string& file)
+// Bounds on what a scene may make the reader do: a YAML alias ('*name') is a reference, so a few
+// lines of aliases of aliases ("billion laughs") expand to billions of nodes; scene files are a few
+// kilobytes with hundreds of nodes.
+constexpr std::size_t kMaxSceneNodes = 1000000;
+constexpr std::uintmax_t kMaxSceneBytes = 4u << 20;
+
+SceneNode Convert(const YAML::Node& y, const std::string& file, std::size_t& budget)
 {
+    Require(budget-- > 0, file, ": the scene expands to more than ", kMaxSceneNodes,
+            " YAML nodes (aliases, '*name', that repeat each other?); a scene is far smaller");
     SceneNode n;
     n.file = file;
     const YAML::Mark m = y.Mark();
@@ -57,7 +65,7 @@ SceneNode Convert(const YAML::Node& y, const std::string& file)
     case YAML::NodeType::Sequence:
         n.kind = SceneNode::Kind::Sequence;
         for (const auto& item : y)
-            n.seq.push_back(Convert(item, file));
+            n.seq.push_back(Convert(item, file, budget));
         break;
     case YAML::NodeType::Map:
         n.kind = SceneNode::Kind::Map;
@@ -69,7 +77,7 @@ SceneNode Convert(const YAML::Node& y, const std::string& file)
             Require(kv.first.IsScalar(), where, ": map keys must be plain names");
             const std::string key = kv.first.Scalar();
             Require(n.Find(key) == nullptr, where, ": key '", key, "' appears twice in the same map");
-            SceneNode v = Convert(kv.second, file);
+            SceneNode v = Convert(kv.second, file, budget);
             v.keyFile = file;
             v.keyLine = km.line + 1;
             v.keyColumn = km.column + 1;
@@ -106,6 +114,15 @@ void Merge(SceneNode& base, const SceneNode& over)
 
 SceneNode LoadWithIncludes(const fs::path& path, std::vector<fs::path>& stack, const std::string& from)
 {
+    // Only regular files: a directory reads as nothing, and /dev/zero, /dev/urandom or a pipe never end.
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    Require(fs::exists(st), from, "cannot read scene file '", path.string(), "': no such file");
+    Require(fs::is_regular_file(st), from, "scene file '", path.string(), "' is not a regular file (",
+            fs::is_directory(st) ? "a directory" : "a device, pipe or socket", ")");
+    const std::uintmax_t bytes = fs::file_size(path, ec);
+    Require(!ec && bytes <= kMaxSceneBytes, from, "scene file '", path.string(), "' has ", bytes,
+            " bytes; scene files are at most ", kMaxSceneBytes, " bytes");
     std::ifstream in(path);
     Require(bool(in), from, "cannot read scene file '", path.string(), "'");
     std::stringstream text;
@@ -136,6 +153,7 @@ SceneNode LoadWithIncludes(const fs::path& path, std::vector<fs::path>& stack, c
         for (const SceneNode* f : files)
         {
             Require(f->kind == SceneNode::Kind::Scalar, f->Where(), ": include: expected a file name");
+            Require(!f->scalar.empty(), f->Where(), ": include: an empty file name");
             const fs::path target = path.parent_path() / f->scalar;
             Merge(merged, LoadWithIncludes(target, stack, f->Where() + ": include: "));
         }
@@ -215,7 +233,8 @@ SceneNode ParseSceneText(const std::string& text, const std::string& file)
 {
     try
     {
-        return Convert(YAML::Load(text), file);
+        std::size_t budget = kMaxSceneNodes;
+        return Convert(YAML::Load(text), file, budget);
     }
     catch (const YAML::Exception& e)
     {

@@ -6,6 +6,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <sys/stat.h>
+
 using namespace grit;
 using namespace grit::test;
 
@@ -252,4 +255,56 @@ TEST_CASE("Every pair of materials that can meet needs its entry under pairs", "
     CHECK_NOTHROW(
         LoadScene(WriteText(dir, "scene.yaml", kMinimalScene), {"materials.clay={youngs_modulus: 1e7, "
                                                                 "poisson_ratio: 0.3, density: 2000}"}));
+}
+
+TEST_CASE("The reader refuses what it cannot read in bounded time and memory", "[scene][hostile]")
+{
+    // A "billion laughs": nine levels of aliases, each repeating the last nine times, 9^9 nodes.
+    std::string bomb = "lol0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+    for (int k = 1; k <= 9; ++k)
+    {
+        bomb += "lol" + std::to_string(k) + ": &a" + std::to_string(k) + " [";
+        for (int j = 0; j < 9; ++j)
+            bomb += (j ? ", *a" : "*a") + std::to_string(k - 1);
+        bomb += "]\n";
+    }
+    CHECK_THAT(ErrorOf(std::string(kMinimalScene) + bomb), Catch::Contains("scene.yaml") && Catch::Contains("aliases"));
+    std::string nested = "variables:\n  " + bomb;
+    for (std::size_t at = nested.find("\nlol"); at != std::string::npos; at = nested.find("\nlol", at + 1))
+        nested.insert(at + 1, "  ");
+    std::string scene = kMinimalScene;
+    CHECK_THAT(ErrorOf(scene + nested), Catch::Contains("aliases"));
+    // Includes of what is not a regular file, and of nothing.
+    const auto dir = ScratchDir("hostile-include");
+    std::filesystem::create_directories(dir / "adir");
+    const std::string fifo = (dir / "fifo").string();
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    for (const std::string& target : {(dir / "adir").string(), std::string("/dev/zero"), std::string("/dev/urandom"), fifo})
+    {
+        const std::string file = WriteText(dir, "s.yaml", std::string(kMinimalScene) + "include: " + target + "\n");
+        INFO(target);
+        CHECK_THROWS_WITH(LoadScene(file, {}), Catch::Contains("s.yaml:") && Catch::Contains("include") &&
+                                                   Catch::Contains("is not a regular file"));
+    }
+    const std::string empty = WriteText(dir, "e.yaml", std::string(kMinimalScene) + "include: ''\n");
+    CHECK_THROWS_WITH(LoadScene(empty, {}), Catch::Contains("e.yaml:") && Catch::Contains("include: an empty file name"));
+    // A directory given as the scene itself.
+    CHECK_THROWS_WITH(LoadScene((dir / "adir").string(), {}), Catch::Contains("is not a regular file (a directory)"));
+}
+
+TEST_CASE("Checking a scene runs no code of a plugin library it names, unless asked", "[scene][hostile][plugins]")
+{
+    const auto dir = ScratchDir("check-plugin");
+    const std::string marker = (dir / "loaded.txt").string();
+    setenv("GRIT_TEST_SIDE_EFFECT", marker.c_str(), 1);
+    const std::string file = WriteText(dir, "s.yaml",
+                                       Variant("contact_model: {name: hertz_mindlin}",
+                                               std::string("contact_model: {name: hertz_mindlin, library: ") +
+                                                   GRIT_TEST_SIDE_EFFECT_PLUGIN_PATH + "}"));
+    const Scene s = LoadScene(file, {}, false);
+    CHECK(s.pluginLibrary == GRIT_TEST_SIDE_EFFECT_PLUGIN_PATH);
+    CHECK_FALSE(std::filesystem::exists(marker));
+    LoadScene(file, {}); // a run loads it (and so runs its code)
+    CHECK(std::filesystem::exists(marker));
+    unsetenv("GRIT_TEST_SIDE_EFFECT");
 }
