@@ -78,6 +78,9 @@ add_test(NAME io.sigterm_checkpoint_resume
 add_test(NAME io.concurrent_writers_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/concurrent_run.sh $<TARGET_FILE:grit> ${CMAKE_CURRENT_SOURCE_DIR}/scenes
           ${CMAKE_CURRENT_BINARY_DIR}/concurrent-test)
+add_test(NAME io.signal_stops_bed_build
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/signal_bed.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/signal-bed-test)
 add_test(NAME tools.r2 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_r2.py)
 add_test(NAME tools.study_materials COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_study_materials.py)
 add_test(NAME tools.study_stats COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_study_stats.py)

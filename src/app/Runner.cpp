@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/Parallel.h"
+#include "core/Stop.h"
 #include "coupling/MeshWall.h"
 #include "io/Checkpoint.h"
 #include "io/H5.h"
@@ -19,12 +20,6 @@ namespace grit
 
 namespace
 {
-volatile std::sig_atomic_t gStopSignal = 0;
-
-extern "C" void OnStopSignal(int sig)
-{
-    gStopSignal = sig;
-}
 
 // One progress line, rewritten in place on a terminal (quiet otherwise).
 class Progress
@@ -75,12 +70,6 @@ std::vector<PlacedMesh> Placed(Simulation& sim)
     return sim.Meshes();
 }
 } // namespace
-
-void InstallStopHandlers()
-{
-    std::signal(SIGINT, OnStopSignal);
-    std::signal(SIGTERM, OnStopSignal);
-}
 
 RunOutcome RunScene(const RunOptions& opt)
 {
@@ -226,7 +215,6 @@ RunOutcome RunScene(const RunOptions& opt)
     const Real endTime = scene.solver.endTime, dt = sim.Soil().TimeStep();
     auto lastLine = std::chrono::steady_clock::now();
     const Real startX = sim.Rig() ? sim.Rigid()->Position(sim.Rig()->Wheel()).x() : 0.0;
-    gStopSignal = 0;
     // A run that fails part way keeps what it wrote: the rows so far are flushed, the result says
     // "failed" and why, and the last checkpoint (never one of a blown-up state) stays resumable.
     std::uint64_t checkpointStep = opt.resume.empty() ? 0 : start;
@@ -246,7 +234,7 @@ RunOutcome RunScene(const RunOptions& opt)
             if (o.snapshotEvery > 0 && step % std::uint64_t(o.snapshotEvery) == 0)
                 result->Snapshot(step, sim.Time(), sim.Soil().Particles(), Placed(sim));
             const bool stop =
-                gStopSignal != 0 || (opt.interruptAfter > 0 && step - start >= opt.interruptAfter);
+                StopSignal() != 0 || (opt.interruptAfter > 0 && step - start >= opt.interruptAfter);
             if (stop || (o.checkpointEvery > 0 && step % std::uint64_t(o.checkpointEvery) == 0))
             {
                 sim.RequireFiniteState();
@@ -259,7 +247,7 @@ RunOutcome RunScene(const RunOptions& opt)
             if (stop)
             {
                 out.interrupted = true;
-                out.exitCode = gStopSignal == SIGTERM ? 143 : 130;
+                out.exitCode = StopSignal() == SIGTERM ? 143 : 130;
                 result->SetAttribute("status",
                                      std::string("interrupted; resume with --resume ") + out.checkpointPath);
                 result->Flush();

@@ -46,7 +46,7 @@ struct RunOutcome
 /// error stay in the result file.
 RunOutcome RunScene(const RunOptions& options);
 
-/// Installs SIGINT/SIGTERM handlers that ask a running RunScene to checkpoint and stop.
-void InstallStopHandlers();
+/// SIGINT/SIGTERM handlers (core/Stop.h, InstallStopHandlers) ask a running RunScene to checkpoint
+/// and stop, and a bed being built to stop unsaved.
 
 } // namespace grit

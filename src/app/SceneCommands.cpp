@@ -3,6 +3,7 @@
 #include "app/Runner.h"
 #include "core/Error.h"
 #include "core/Parallel.h"
+#include "core/Stop.h"
 #include "io/BedFile.h"
 #include "io/H5.h"
 #include "scene/BedFactory.h"
@@ -146,6 +147,11 @@ int Command(int argc, char** argv, const char* cmd, const char* help, bool singl
     {
         return body(a);
     }
+    catch (const Interrupted& e)
+    {
+        std::fprintf(stderr, "grit %s: %s\n", cmd, e.what());
+        return 128 + e.signal;
+    }
     catch (const GritError& e)
     {
         std::fprintf(stderr, "grit %s: error: %s\n", cmd, e.what());
@@ -191,6 +197,7 @@ int BedMain(int argc, char** argv)
     return Command(argc, argv, "bed", kBedHelp, true, "expected one scene file",
                    [&](const Args& a)
                    {
+                       InstallStopHandlers();
                        const Scene s = LoadScene(a.positional[0], a.overrides);
                        Require(s.bed.has_value(), a.positional[0], ": the scene has no 'bed' section");
                        if (a.threads > 0)

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/Log.h"
+#include "core/Stop.h"
 #include "granular/BedFill.h"
 #include "scene/SceneBuild.h"
 
@@ -53,6 +54,7 @@ bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what
     }
     for (std::size_t done = 0; done < total;)
     {
+        ThrowIfStopped("while settling the " + what + " of " + file + "; the bed was not saved");
         const std::size_t n = std::min(chunk, total - done);
         w.Step(n);
         done += n;
