@@ -52,6 +52,33 @@ bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what
             slack += p.mass[c] * w.Settings().gravity.norm() * r;
         }
     }
+    // Settled means fallen and at rest: a fill starts at rest too, with a kinetic energy below any
+    // threshold, so no settling ends before the highest grain could have fallen to the floor,
+    // sqrt(2 H / g) with H its height above the lowest grain, nor while the grains' mean height still
+    // moves by more than a hundredth of the smallest radius per check, and the energy must stay below
+    // the threshold over two checks in a row.
+    Real top = -1e300, bottom = 1e300, rmin = 1e300;
+    {
+        const ParticleStore& p = w.Particles();
+        for (std::size_t k = 0; k < p.SphereCount(); ++k)
+        {
+            top = std::max(top, p.spherePosition[k].z());
+            bottom = std::min(bottom, p.spherePosition[k].z());
+            rmin = std::min(rmin, p.sphereRadius[k]);
+        }
+    }
+    const auto meanHeight = [&w]()
+    {
+        const ParticleStore& p = w.Particles();
+        Real sum = 0;
+        for (std::size_t c = 0; c < p.ClumpCount(); ++c)
+            sum += p.position[c].z();
+        return p.ClumpCount() > 0 ? sum / Real(p.ClumpCount()) : 0.0;
+    };
+    Real height = meanHeight();
+    const Real g = w.Settings().gravity.norm();
+    const Real fallTime = top > bottom && g > 0 ? std::sqrt(2.0 * (top - bottom) / g) : 0.0;
+    int quiet = 0;
     for (std::size_t done = 0; done < total;)
     {
         ThrowIfStopped("while settling the " + what + " of " + file + "; the bed was not saved");
@@ -75,7 +102,11 @@ bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what
                  "damping, i.e. a low restitution, lowers the stable step); bed.time_step_fraction must be "
                  "smaller than its ",
                  w.TimeStep() / w.RayleighTimeStep(), " (a fraction of the Rayleigh step, e.g. 0.1)");
-        if (energy > 0 && ke < energy) return true;
+        const Real h = meanHeight();
+        const bool still = std::abs(h - height) <= 0.01 * rmin;
+        height = h;
+        quiet = energy > 0 && ke < energy && still ? quiet + 1 : 0;
+        if (quiet >= 2 && Real(done) * w.TimeStep() >= fallTime) return true;
     }
     return false;
 }
@@ -183,6 +214,9 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
     {
         fill.lo = Vec3(b.lo.x(), b.lo.y(), floor);
         fill.hi = Vec3(b.lo.x() + blockLength, b.hi.y(), floor + b.fillHeight);
+        Require(fill.hi.z() <= b.hi.z(), s.file, ": bed.fill_height: layer ", layer + 1, " of ", b.layers,
+                " would be filled up to z = ", fill.hi.z(), " m, above the box top bed.box.hi[2] = ", b.hi.z(),
+                " m; lower bed.fill_height or bed.layers, or raise the box");
         fill.seed = b.seed + std::uint64_t(layer);
         const std::size_t placed = FillLattice(block, fill);
         if (layer == 0) block.SetTimeStepFraction(b.timeStepFraction);

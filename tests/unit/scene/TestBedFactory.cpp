@@ -166,3 +166,35 @@ TEST_CASE("A periodic bed under tilted gravity is not mistaken for an unstable o
     const Scene tilted = LoadScene(WriteText(dir, "tilted.yaml", text + "gravity: [-4.905, 0, -8.49571]\n"));
     CHECK_NOTHROW(BuildBed(tilted));
 }
+
+TEST_CASE("A bed is settled only once its grains have fallen and come to rest; a fill above its box is refused",
+          "[scene][bed]")
+{
+    // With a threshold any fill at rest is below (1 kJ), a settling that stops at its first check
+    // (0.01 s) saves grains in mid-air. It must run at least the fill's free-fall time.
+    const auto dir = ScratchDir("bed_fallen");
+    std::string text;
+    {
+        std::ifstream in(BedScene(dir, 1, 1));
+        text.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    }
+    const auto at = text.find("kinetic_energy: 1.0e-3");
+    REQUIRE(at != std::string::npos);
+    text.replace(at, 22, "kinetic_energy: 1000.0");
+    const SavedBed bed = BuildBed(LoadScene(WriteText(dir, "loose.yaml", text)));
+    // The same fill settled to 1 mJ stands at about 8 cm; a fill stopped in mid-air at 0.01 s would
+    // stand near the lattice's 10 cm.
+    const SavedBed ref = BuildBed(LoadScene(BedScene(dir, 1, 1, "", "0.3", "ref.yaml")));
+    INFO("surface " << bed.surface << " m (settled to 1 mJ: " << ref.surface << " m), kinetic energy "
+                    << bed.kineticEnergy << " J");
+    CHECK(std::abs(bed.surface - ref.surface) < 0.005);
+    CHECK(bed.settled);
+    // A 0.35 m fill in a 0.3 m box.
+    const auto f = text.find("fill_height: 0.1");
+    REQUIRE(f != std::string::npos);
+    std::string tall = text;
+    tall.replace(f, 16, "fill_height: 0.35");
+    CHECK_THROWS_WITH(BuildBed(LoadScene(WriteText(dir, "tall.yaml", tall))),
+                      Catch::Contains("tall.yaml") && Catch::Contains("bed.fill_height") &&
+                          Catch::Contains("above the box top"));
+}
