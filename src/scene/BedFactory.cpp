@@ -159,6 +159,11 @@ SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled, const s
     out.section = b.sectionText;
     out.kineticEnergy = w.KineticEnergy();
     const SurfaceStats surface = BedSurface(b, p);
+    // The loose fill may stand above the box while it settles (the walls reach far above it), but the
+    // settled surface must lie inside: a bed above its box is not the bin the scene describes.
+    Require(surface.mean <= b.hi.z(), file, ": bed: the settled surface stands at z = ", surface.mean,
+            " m (mean column top), above the box top bed.box.hi[2] = ", b.hi.z(),
+            " m; fewer bed.layers, a lower bed.fill_height, or a taller box");
     out.surface = surface.mean;
     out.flatness = surface.rms;
     out.slopeX = surface.slopeX;
@@ -214,9 +219,6 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
     {
         fill.lo = Vec3(b.lo.x(), b.lo.y(), floor);
         fill.hi = Vec3(b.lo.x() + blockLength, b.hi.y(), floor + b.fillHeight);
-        Require(fill.hi.z() <= b.hi.z(), s.file, ": bed.fill_height: layer ", layer + 1, " of ", b.layers,
-                " would be filled up to z = ", fill.hi.z(), " m, above the box top bed.box.hi[2] = ", b.hi.z(),
-                " m; lower bed.fill_height or bed.layers, or raise the box");
         fill.seed = b.seed + std::uint64_t(layer);
         const std::size_t placed = FillLattice(block, fill);
         if (layer == 0) block.SetTimeStepFraction(b.timeStepFraction);

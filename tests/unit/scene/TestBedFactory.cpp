@@ -189,12 +189,16 @@ TEST_CASE("A bed is settled only once its grains have fallen and come to rest; a
                     << bed.kineticEnergy << " J");
     CHECK(std::abs(bed.surface - ref.surface) < 0.005);
     CHECK(bed.settled);
-    // A 0.35 m fill in a 0.3 m box.
-    const auto f = text.find("fill_height: 0.1");
-    REQUIRE(f != std::string::npos);
+    // A fill may stand above the box while it settles, but not the settled bed: four layers of this
+    // fill settle to about 0.3 m in a box 0.2 m tall.
+    const auto l = text.find("layers: 1");
+    REQUIRE(l != std::string::npos);
     std::string tall = text;
-    tall.replace(f, 16, "fill_height: 0.35");
+    tall.replace(l, 9, "layers: 4");
+    const auto h = tall.find("hi: [0.24, 0.1, 0.3]");
+    REQUIRE(h != std::string::npos);
+    tall.replace(h, 20, "hi: [0.24, 0.1, 0.2]");
     CHECK_THROWS_WITH(BuildBed(LoadScene(WriteText(dir, "tall.yaml", tall))),
-                      Catch::Contains("tall.yaml") && Catch::Contains("bed.fill_height") &&
+                      Catch::Contains("tall.yaml") && Catch::Contains("settled surface stands at") &&
                           Catch::Contains("above the box top"));
 }
