@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/Hash.h"
+#include "core/Log.h"
 #include "core/Parallel.h"
 #include "granular/Integrator.h"
 
@@ -160,7 +161,62 @@ void GranularWorld::Prepare()
     // The forces of the state as it is: no time has passed, so the tangential springs do not advance.
     mSpringDt = 0;
     ComputeForces();
+    if (mStep == 0) RequireModestOverlaps();
     mDirty = false;
+}
+
+void GranularWorld::RequireModestOverlaps() const
+{
+    const Real f = mSettings.maxInitialOverlap;
+    if (!(f > 0)) return;
+    const ParticleStore& P = mParticles;
+    const std::vector<SphereKinematics>& K = P.sphereKinematics;
+    const Domain::Image image = mSettings.domain.MakeImage();
+    const bool periodic = mSettings.domain.AnyPeriodic();
+    auto fail = [&](const std::string& what, Real delta, Real r)
+    {
+        std::ostringstream s;
+        s << "particles start overlapping: " << what << " by " << delta << " m, " << delta / r
+          << " of the smaller radius " << r << " m (more than solver.max_initial_overlap = " << f
+          << "); they would leave at hundreds of m/s. Place them apart (or raise the bound)";
+        Fail(s.str());
+    };
+    for (std::size_t k = 0; k < mPairs.Size(); ++k)
+    {
+        const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
+        const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
+        Vec3 d = A.x - B.x;
+        if (periodic) d = image(d);
+        const Real delta = A.r + B.r - d.norm(), r = std::min(A.r, B.r);
+        if (delta > f * r)
+            fail("particle " + std::to_string(P.id[A.owner]) + " and particle " + std::to_string(P.id[B.owner]), delta,
+                 r);
+    }
+    // Planes are the bin's: a particle deep in one is misplaced. A rigid body's mesh (a wheel set at a
+    // clearance above the bed's mean surface) can start in grains standing above that surface: a
+    // warning with the deepest, since the scenes place bodies so on purpose.
+    Real deepest = 0;
+    std::size_t deep = 0, which = 0;
+    for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
+    {
+        if (!mWallContacts.present[k]) continue;
+        const SphereKinematics& A = K[KeyFirst(mWallContacts.key[k])];
+        const Real delta = mWallContacts.geometry[k].overlap;
+        if (!(delta > f * A.r)) continue;
+        const std::size_t wall = KeyWall(mWallContacts.key[k]);
+        if (dynamic_cast<const PlaneWall*>(mWalls[wall].get()))
+            fail("particle " + std::to_string(P.id[A.owner]) + " and wall " + std::to_string(wall), delta, A.r);
+        ++deep;
+        if (delta / A.r > deepest)
+        {
+            deepest = delta / A.r;
+            which = wall;
+        }
+    }
+    if (deep > 0)
+        Log(LogLevel::Warning, deep, " particles start overlapping a body's mesh (wall ", which,
+            ") by more than solver.max_initial_overlap = ", f, " of their radius, the deepest by ", deepest,
+            ": they will be pushed out at the start");
 }
 
 void GranularWorld::RequireFiniteState(bool midStep) const

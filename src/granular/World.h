@@ -25,6 +25,10 @@ struct WorldSettings
     Real skin = 0;
     /// Rebuild the neighbour list at least every this many steps (0: only when the skin requires).
     std::size_t rebuildEvery = 0;
+    /// Largest overlap allowed at the start (step 0), as a fraction of the smaller radius of the
+    /// pair (of the sphere's against a wall); 0: not checked. Particles placed deep in each other
+    /// or in a wall leave at hundreds of m/s: a setup mistake, refused with their ids.
+    Real maxInitialOverlap = 0.1;
 };
 
 /// Owns and steps a DEM system. One step (see Integrator.h): kick dt/2, drift dt, rebuild the
@@ -127,6 +131,8 @@ private:
     void Rebuild();
     bool NeedRebuild(Real worstDisplacement2) const;
     void ComputeForces();
+    /// At step 0, throws a GritError naming the first contact deeper than maxInitialOverlap.
+    void RequireModestOverlaps() const;
     void ComputePairForces();
     template <int kHistory> void PairForces();
     void ComputeWallForces();

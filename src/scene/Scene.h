@@ -132,6 +132,7 @@ struct SolverSpec
     std::optional<Real> endWheelX; ///< stop when the wheel centre passes this x, m
     int threads = 0;               ///< 0: all available
     Real skin = 0;                 ///< m, 0: the engine's default
+    Real maxInitialOverlap = 0.1;  ///< largest overlap at the start / the smaller radius (0: any)
     /// m: the point the rigid (Bullet, single-precision) world measures coordinates from; see
     /// RigidWorld. Near the wheel's axle it resolves the wheel's small vertical motions.
     Vec3 rigidOrigin = Vec3::Zero();

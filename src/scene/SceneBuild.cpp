@@ -22,6 +22,7 @@ WorldSettings MakeWorldSettings(const Scene& s)
         w.domain.hi[k] = s.periodicHi[k];
     }
     w.skin = s.solver.skin;
+    w.maxInitialOverlap = s.solver.maxInitialOverlap;
     return w;
 }
 

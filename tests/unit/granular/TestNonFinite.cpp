@@ -59,3 +59,36 @@ TEST_CASE("A finite state whose kinetic energy overflows counts as blown up", "[
     w.Particles().velocity[0] = Vec3(0, 0, 1e100); // fast, but its energy is a number
     CHECK(w.Particles().FirstNonFinite() == 2);
 }
+
+TEST_CASE("Particles placed deep in each other or in a wall are refused at the start, naming them",
+          "[nonfinite][overlap]")
+{
+    const Real r = 0.01;
+    auto world = [&](const Vec3& a, const Vec3& b, Real bound)
+    {
+        WorldSettings ws;
+        ws.gravity = Vec3::Zero();
+        ws.maxInitialOverlap = bound;
+        auto w = std::make_unique<GranularWorld>(ws);
+        const TemplateId t = w->AddTemplate(ClumpTemplate("s", {{Vec3::Zero(), r}}));
+        const MaterialId m = w->Materials().Add(Elastic("m", 1e8, 0.25, 2500));
+        const MaterialId wall = w->Materials().Add(Rigid("wall"));
+        w->Materials().SetPair(m, m, Pair(0.5, 0.3));
+        w->Materials().SetPair(m, wall, Pair(0.5, 0.3));
+        w->SetContactModel(HertzMindlin());
+        w->AddWall(std::make_unique<PlaneWall>(Vec3::Zero(), Vec3::UnitZ(), wall));
+        w->AddClump(t, a, Quat::Identity(), 1, m);
+        w->AddClump(t, b, Quat::Identity(), 1, m);
+        w->SetTimeStepFraction(0.1);
+        return w;
+    };
+    const Vec3 up(0, 0, 0.5);
+    // Two at one point; overlapping by half a radius; one half embedded in the plane.
+    CHECK_THROWS_WITH(world(up, up, 0.1)->Step(), Catch::Contains("particles start overlapping: particle 0 and particle 1"));
+    CHECK_THROWS_WITH(world(up, up + Vec3(1.5 * r, 0, 0), 0.1)->Step(),
+                      Catch::Contains("particle 0 and particle 1 by 0.005 m") && Catch::Contains("max_initial_overlap"));
+    CHECK_THROWS_WITH(world(Vec3(0, 0, 0.5 * r), up, 0.1)->Step(), Catch::Contains("particle 0 and wall 0"));
+    // Touching within the bound, and any overlap with the check off, start normally.
+    CHECK_NOTHROW(world(up, up + Vec3(1.95 * r, 0, 0), 0.1)->Step());
+    CHECK_NOTHROW(world(up, up + Vec3(1.5 * r, 0, 0), 0.0)->Step());
+}
