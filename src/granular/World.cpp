@@ -161,8 +161,32 @@ void GranularWorld::Prepare()
     // The forces of the state as it is: no time has passed, so the tangential springs do not advance.
     mSpringDt = 0;
     ComputeForces();
-    if (mStep == 0) RequireModestOverlaps();
+    if (mStep == 0)
+    {
+        RequireModestOverlaps();
+        SetSpeedBound();
+    }
     mDirty = false;
+}
+
+void GranularWorld::SetSpeedBound()
+{
+    mMaxSpeed = mSettings.maxSpeed;
+    if (mMaxSpeed >= 0) return;
+    // Nothing in a granular scene outruns its fastest particle and free fall over its height by a
+    // factor of ten; a step too large for the contacts does, without ever making a NaN.
+    const ParticleStore& P = mParticles;
+    Real v = 0, lo = 1e300, hi = -1e300;
+    const Vec3 g = mSettings.gravity;
+    const Vec3 down = g.norm() > 0 ? Vec3(g.normalized()) : Vec3::Zero();
+    for (std::size_t c = 0; c < P.ClumpCount(); ++c)
+    {
+        v = std::max(v, P.velocity[c].norm());
+        lo = std::min(lo, P.position[c].dot(down));
+        hi = std::max(hi, P.position[c].dot(down));
+    }
+    const Real fall = hi > lo ? std::sqrt(2.0 * g.norm() * (hi - lo)) : 0.0;
+    mMaxSpeed = 10.0 + 10.0 * (v + fall);
 }
 
 void GranularWorld::RequireModestOverlaps() const
@@ -222,7 +246,19 @@ void GranularWorld::RequireModestOverlaps() const
 void GranularWorld::RequireFiniteState(bool midStep) const
 {
     const ParticleStore& P = mParticles;
-    const std::size_t c = P.FirstNonFinite();
+    std::size_t c = P.FirstNonFinite();
+    // A blow-up without NaN: a particle faster than any the scene can give it.
+    bool fast = false;
+    if (c == P.ClumpCount() && mMaxSpeed > 0)
+    {
+        const Real limit2 = mMaxSpeed * mMaxSpeed;
+        for (std::size_t k = 0; k < P.ClumpCount() && !fast; ++k)
+            if (P.velocity[k].squaredNorm() > limit2)
+            {
+                c = k;
+                fast = true;
+            }
+    }
     if (c == P.ClumpCount()) return;
     auto v = [](const Vec3& a)
     {
@@ -232,7 +268,10 @@ void GranularWorld::RequireFiniteState(bool midStep) const
     };
     const Real rayleigh = RayleighTimeStep();
     std::ostringstream s;
-    s << "the state became non-finite " << (midStep ? "during step " : "by the end of step ")
+    s << (fast ? "a particle moves faster than solver.max_speed = " + std::to_string(mMaxSpeed) +
+                     " m/s (a bound of the scene's speeds; set it for a faster scene) "
+               : std::string("the state became non-finite "))
+      << (midStep ? "during step " : "by the end of step ")
       << (midStep ? mStep + 1 : mStep) << (midStep ? " (from t = " : " (t = ") << mTime << " s): particle "
       << c << " (id " << P.id[c] << ") has position " << v(P.position[c]) << " m, velocity "
       << v(P.velocity[c]) << " m/s, angular momentum " << v(P.angularMomentum[c])
@@ -420,6 +459,7 @@ void GranularWorld::RestoreCheckpoint(const Checkpoint& c)
     mStepsSinceRebuild = c.stepsSinceRebuild;
     mWallOverflow = c.wallOverflow;
     BuildIndex();
+    SetSpeedBound(); // automatic: from the state resumed
     mDirty = false;
 }
 

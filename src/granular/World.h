@@ -29,6 +29,10 @@ struct WorldSettings
     /// pair (of the sphere's against a wall); 0: not checked. Particles placed deep in each other
     /// or in a wall leave at hundreds of m/s: a setup mistake, refused with their ids.
     Real maxInitialOverlap = 0.1;
+    /// Fastest a particle may move, m/s (0: unbounded; < 0: set at the start to 10 m/s + 10 x (the
+    /// fastest particle's speed + the free-fall speed over the particles' height)): beyond it the run
+    /// has blown up without a NaN (a step too large), and RequireFiniteState fails naming the particle.
+    Real maxSpeed = -1;
 };
 
 /// Owns and steps a DEM system. One step (see Integrator.h): kick dt/2, drift dt, rebuild the
@@ -133,6 +137,8 @@ private:
     void ComputeForces();
     /// At step 0, throws a GritError naming the first contact deeper than maxInitialOverlap.
     void RequireModestOverlaps() const;
+    /// Sets mMaxSpeed from the settings, or for an automatic bound from the present state.
+    void SetSpeedBound();
     void ComputePairForces();
     template <int kHistory> void PairForces();
     void ComputeWallForces();
@@ -173,7 +179,8 @@ private:
     bool mWallOverflow = false;                 // a wall found more contacts than slots
     std::vector<Vec3> mReference;               // sphere positions at the last rebuild
     Real mDt = 0, mTime = 0, mSkin = 0, mRange = 0;
-    Real mSpringDt = 0; ///< time the tangential springs advance over in ComputeForces, s: mDt, 0 in Prepare
+    Real mSpringDt = 0;
+    Real mMaxSpeed = 0; ///< m/s, the bound RequireFiniteState applies (0: none), fixed at step 0 ///< time the tangential springs advance over in ComputeForces, s: mDt, 0 in Prepare
     std::uint64_t mStep = 0;
     std::size_t mRebuilds = 0, mStepsSinceRebuild = 0;
     bool mDirty = true;

@@ -483,6 +483,7 @@ void ReadSolver(const SceneReader& root, Scene& s)
     v.threads = int(r.Integer("threads", 0, 1024, 0));
     v.skin = r.Number("skin", Range::NonNegative(), "m", 0.0);
     v.maxInitialOverlap = r.Number("max_initial_overlap", Range::NonNegative(), "", 0.1);
+    v.maxSpeed = r.Number("max_speed", Range::NonNegative(), "m/s", -1.0);
     // `axle` (a wheel rig) or a point [x, y, z] in m.
     const SceneNode* origin = r.Node().Find("rigid_origin");
     if (origin && origin->kind == SceneNode::Kind::Scalar)

@@ -133,6 +133,7 @@ struct SolverSpec
     int threads = 0;               ///< 0: all available
     Real skin = 0;                 ///< m, 0: the engine's default
     Real maxInitialOverlap = 0.1;  ///< largest overlap at the start / the smaller radius (0: any)
+    Real maxSpeed = -1;            ///< m/s: a faster particle means the run blew up (0: unbounded, < 0: auto)
     /// m: the point the rigid (Bullet, single-precision) world measures coordinates from; see
     /// RigidWorld. Near the wheel's axle it resolves the wheel's small vertical motions.
     Vec3 rigidOrigin = Vec3::Zero();

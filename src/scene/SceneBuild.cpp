@@ -23,6 +23,7 @@ WorldSettings MakeWorldSettings(const Scene& s)
     }
     w.skin = s.solver.skin;
     w.maxInitialOverlap = s.solver.maxInitialOverlap;
+    w.maxSpeed = s.solver.maxSpeed;
     return w;
 }
 

@@ -380,7 +380,7 @@ TEST_CASE("A run that blows up fails naming the particle, keeping its rows and i
     const auto dir = ScratchDir("blow-up");
     RunOptions o;
     o.scene = WriteText(dir, "s.yaml", kMinimalScene);
-    o.overrides = {"gravity=[0,0,1e157]", "output.checkpoint_every=10"};
+    o.overrides = {"gravity=[0,0,1e157]", "output.checkpoint_every=10", "solver.max_speed=0"}; // the NaN path
     o.outDir = (dir / "out").string();
     o.progress = false;
     o.force = true; // run twice into one folder

@@ -92,3 +92,37 @@ TEST_CASE("Particles placed deep in each other or in a wall are refused at the s
     CHECK_NOTHROW(world(up, up + Vec3(1.95 * r, 0, 0), 0.1)->Step());
     CHECK_NOTHROW(world(up, up + Vec3(1.5 * r, 0, 0), 0.0)->Step());
 }
+
+TEST_CASE("A blow-up without NaN (a step far beyond the stable one) stops the run at solver.max_speed",
+          "[nonfinite][speed]")
+{
+    // Two elastic spheres meeting head-on at 1 m/s: at 7.7 times the Rayleigh step the contact is
+    // not resolved and they leave with thousands of times their energy, but finite.
+    auto run = [](Real fraction, Real maxSpeed)
+    {
+        WorldSettings ws;
+        ws.gravity = Vec3::Zero();
+        ws.maxSpeed = maxSpeed;
+        GranularWorld w(ws);
+        const TemplateId t = w.AddTemplate(ClumpTemplate("s", {{Vec3::Zero(), 0.01}}));
+        const MaterialId m = w.Materials().Add(Elastic("m", 1e8, 0.25, 2500));
+        w.Materials().SetPair(m, m, Pair(1.0, 0.0));
+        w.SetContactModel(HertzMindlin());
+        w.AddClump(t, Vec3(-0.0101, 0, 0), Quat::Identity(), 1, m, Vec3(0.5, 0, 0));
+        w.AddClump(t, Vec3(0.0101, 0, 0), Quat::Identity(), 1, m, Vec3(-0.5, 0, 0));
+        w.SetTimeStep(fraction * w.RayleighTimeStep());
+        const Real e0 = w.KineticEnergy();
+        for (int k = 0; k < 2000; ++k)
+        {
+            w.Step();
+            w.RequireFiniteState();
+        }
+        return w.KineticEnergy() / e0;
+    };
+    // The default bound: 10 m/s + 10 x 0.5 m/s here; they leave at about 80 m/s.
+    CHECK_THROWS_WITH(run(7.7, -1), Catch::Contains("faster than solver.max_speed") &&
+                                         Catch::Contains("particle") && Catch::Contains("Rayleigh step"));
+    // Without the bound it runs on, having gained energy; at a stable step it conserves it.
+    CHECK(run(7.7, 0) > 1e4);
+    CHECK(run(0.2, -1) == Approx(1.0).epsilon(1e-3));
+}
