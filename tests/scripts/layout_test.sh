@@ -43,7 +43,7 @@ set -e
 set +e
 msg=$("$grit" run "$src/tests/scenes/jkr_pull_off.yaml" -o "$work/blown" --quiet --set 'gravity=[0,0,1e300]' 2>&1); rc=$?
 set -e
-[ $rc -eq 4 ] && [[ "$msg" == *"jkr_pull_off.yaml: a particle moves faster than solver.max_speed"*"particle 0"* ]] ||
+[ $rc -eq 4 ] && [[ "$msg" == *"jkr_pull_off.yaml: the state became non-finite"*"particle 0"* ]] ||
   { echo "a blown-up run: rc $rc, '$msg'"; exit 1; }
 /usr/bin/python3 -c "import h5py, sys; s = h5py.File(sys.argv[1]).attrs['status']; s = s.decode() if isinstance(s, bytes) else s; sys.exit(0 if s.startswith('failed: ') else 1)" "$work/blown/result.h5" ||
   { echo "a blown-up run's result does not say it failed"; exit 1; }
