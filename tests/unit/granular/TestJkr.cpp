@@ -179,7 +179,8 @@ TEST_CASE("JKR: one curve on approach and retreat, attraction from delta_c, no e
 TEST_CASE("JKR pull-off under force control: -3 pi gamma R* within 0.5 %", "[jkr]")
 {
     // A sphere bonded to a rigid plane, pulled by an external force ramped slowly until it leaves.
-    const Real ramp = GENERATE(8.0, 16.0); // ramp time, s
+    // Two ramp times (s) at two step sizes, 5 % and 10 % of the Rayleigh step.
+    const auto [ramp, fraction] = GENERATE(std::make_pair(8.0, 0.05), std::make_pair(16.0, 0.1));
     Scene s = MakeScene(kR);
     auto& w = *s.world;
     const MaterialId m = w.Materials().Add(Elastic("m", kE, kNu, 3300));
@@ -189,7 +190,7 @@ TEST_CASE("JKR pull-off under force control: -3 pi gamma R* within 0.5 %", "[jkr
     w.SetContactModel(std::make_unique<HertzMindlinJkrModel>());
     w.AddWall(std::make_unique<PlaneWall>(Vec3::Zero(), Vec3::UnitZ(), wall));
     w.AddClump(s.sphere, Vec3(0, 0, kR - 1e-7), Quat::Identity(), 1, m);
-    w.SetTimeStepFraction(0.2);
+    w.SetTimeStepFraction(fraction);
     const Real Fpull = 3 * kPi * kGamma * kR; // R* = R against a flat wall
     Real maxTension = 0;
     for (std::size_t k = 0; w.Time() < 2 * ramp && k < 100000000; ++k)
@@ -199,7 +200,7 @@ TEST_CASE("JKR pull-off under force control: -3 pi gamma R* within 0.5 %", "[jkr
         if (w.TouchingWallCount() == 0 && w.Time() > 0.1) break;
         maxTension = std::max(maxTension, w.WallForce(0).z());
     }
-    INFO("ramp " << ramp << " s");
+    INFO("ramp " << ramp << " s, dt " << fraction << " of the Rayleigh step");
     CHECK(w.TouchingWallCount() == 0);
     CHECK(maxTension == Approx(Fpull).epsilon(0.005));
 }
