@@ -289,7 +289,32 @@ SavedBed LoadSceneBed(const Scene& s, const std::string& remedy)
     Require(s.bed.has_value(), s.file, ": bed: the scene has no 'bed' section");
     SavedBed bed = LoadBed(s.bed->file);
     RequireSameBed(s, bed, remedy);
+    RequirePlausibleBed(s, bed);
     return bed;
+}
+
+void RequirePlausibleBed(const Scene& s, const SavedBed& bed)
+{
+    // A file that passed its own checks can still hold a state no settling gives (a damaged or
+    // edited file): every clump inside the bin (a clump's reach of slack; the top is open) and at
+    // rest to within a settled bed's speeds.
+    const BedSpec& b = *s.bed;
+    Real reach = 0; // twice the largest template's bounding radius (scales up to 2), m
+    for (const auto& t : s.templates)
+        reach = std::max(reach, 2.0 * ClumpTemplate(t.name, t.spheres).BoundingRadius());
+    constexpr Real kMaxBedSpeed = 10.0; // m/s: settled beds move at mm/s
+    for (std::size_t c = 0; c < bed.position.size(); ++c)
+    {
+        const Vec3& x = bed.position[c];
+        const bool inside = x.x() >= b.lo.x() - reach && x.x() <= b.hi.x() + reach && x.y() >= b.lo.y() - reach &&
+                            x.y() <= b.hi.y() + reach && x.z() >= b.lo.z() - reach && x.z() <= b.hi.z() + reach;
+        Require(inside, s.file, ": bed.file: '", b.file, "': /bed/position row ", c, " (", x.x(), ", ", x.y(), ", ",
+                x.z(), ") m lies outside the bin bed.box; the file is damaged or not this scene's bed");
+        Require(bed.velocity[c].norm() <= kMaxBedSpeed && bed.angularVelocity[c].norm() * reach <= kMaxBedSpeed,
+                s.file, ": bed.file: '", b.file, "': /bed/velocity row ", c, " moves at ", bed.velocity[c].norm(),
+                " m/s (or spins as fast), no settled bed's speed (at most ", kMaxBedSpeed,
+                " m/s); the file is damaged or not a settled bed");
+    }
 }
 
 void PlaceBed(const Scene& s, const SavedBed& bed, GranularWorld& w)

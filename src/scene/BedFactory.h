@@ -27,6 +27,10 @@ SavedBed ObtainBed(const Scene& s, const std::function<void(const std::string&)>
 /// section or another version of the builder made.
 void RequireSameBed(const Scene& s, const SavedBed& bed, const std::string& remedy);
 
+/// Refuses a loaded bed whose clumps lie outside the scene's bin or move faster than a settled bed
+/// can (10 m/s), naming the file, the dataset and the row.
+void RequirePlausibleBed(const Scene& s, const SavedBed& bed);
+
 /// The saved bed at bed.file (which must exist), refused by RequireSameBed with `remedy`.
 SavedBed LoadSceneBed(const Scene& s, const std::string& remedy);
 

@@ -202,3 +202,22 @@ TEST_CASE("A bed is settled only once its grains have fallen and come to rest; a
                       Catch::Contains("tall.yaml") && Catch::Contains("settled surface stands at") &&
                           Catch::Contains("above the box top"));
 }
+
+TEST_CASE("A loaded bed is checked for plausibility: inside its bin and at rest", "[scene][bed]")
+{
+    const auto dir = ScratchDir("bed_plausible");
+    const Scene s = LoadScene(BedScene(dir, 1, 1));
+    const SavedBed built = ObtainBed(s);
+    CHECK_NOTHROW(LoadSceneBed(s, "rebuild it"));
+    SavedBed bad = built;
+    bad.position[3].x() = 1e200;
+    SaveBed(s.bed->file, bad);
+    CHECK_THROWS_WITH(LoadSceneBed(s, "rebuild it"), Catch::Contains("bed.yaml") && Catch::Contains("bed.h5") &&
+                                                         Catch::Contains("/bed/position row 3") &&
+                                                         Catch::Contains("outside the bin"));
+    bad = built;
+    bad.velocity[5] = Vec3(1e6, 0, 0);
+    SaveBed(s.bed->file, bad);
+    CHECK_THROWS_WITH(LoadSceneBed(s, "rebuild it"),
+                      Catch::Contains("/bed/velocity row 5") && Catch::Contains("no settled bed's speed"));
+}
