@@ -78,6 +78,10 @@ RunOutcome RunScene(const RunOptions& opt)
     // run folder resumes into itself). One writer at a time; an existing result is replaced only
     // when asked.
     const bool resuming = !opt.resume.empty();
+    Require(!resuming || std::filesystem::is_regular_file(opt.resume), "--resume ", opt.resume,
+            std::filesystem::is_directory(opt.resume) ? ": is a folder; give its checkpoint, e.g. --resume " +
+                                                            (std::filesystem::path(opt.resume) / "checkpoint.h5").string()
+                                                      : std::string(": no such checkpoint file"));
     std::filesystem::path dir = opt.outDir;
     if (dir.empty())
         dir = resuming ? std::filesystem::absolute(opt.resume).parent_path() : std::filesystem::path("grit-out");

@@ -53,7 +53,8 @@ std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
     const Vec3 ext = f.hi - f.lo;
     const int nx = int(std::floor(ext.x() / minSpacing)), ny = int(std::floor(ext.y() / minSpacing)),
               nz = int(std::floor(ext.z() / minSpacing));
-    Require(nx > 0 && ny > 0 && nz > 0, "lattice fill: box is smaller than one particle");
+    Require(nx > 0 && ny > 0 && nz > 0, "lattice fill: the box (", ext.x(), " x ", ext.y(), " x ", ext.z(),
+            " m) is smaller than one particle (", minSpacing, " m apart)");
     // The sites span the whole box, each axis with its own spacing (at least minSpacing). A lattice
     // of one spacing starting at lo left the remainder, up to a spacing, empty at the hi faces: the
     // reduced rig's beds had one row in eleven missing at the +y wall, and settled tilted by about

@@ -220,7 +220,15 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
         fill.lo = Vec3(b.lo.x(), b.lo.y(), floor);
         fill.hi = Vec3(b.lo.x() + blockLength, b.hi.y(), floor + b.fillHeight);
         fill.seed = b.seed + std::uint64_t(layer);
-        const std::size_t placed = FillLattice(block, fill);
+        std::size_t placed = 0;
+        try
+        {
+            placed = FillLattice(block, fill);
+        }
+        catch (const GritError& e)
+        {
+            Fail(s.file, ": bed.box / bed.fill_height / bed.blocks: ", e.what());
+        }
         if (layer == 0) block.SetTimeStepFraction(b.timeStepFraction);
         if (progress)
             progress("bed: layer " + std::to_string(layer + 1) + " of " + std::to_string(b.layers) + ": " +

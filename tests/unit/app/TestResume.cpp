@@ -517,3 +517,16 @@ TEST_CASE("A resume writes the folder -o names, which must hold the checkpoint's
                                            Catch::Contains("written by another run since"));
     CHECK(Bytes(dir / "out" / "result.h5") == newer);
 }
+
+TEST_CASE("A resume from a folder or from nothing names the --resume argument and what to give", "[app][checkpoint]")
+{
+    const auto dir = ScratchDir("resume-arg");
+    RunOptions o;
+    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
+    o.progress = false;
+    o.resume = dir.string();
+    CHECK_THROWS_WITH(RunScene(o), Catch::Contains("--resume " + dir.string() + ": is a folder") &&
+                                       Catch::Contains("checkpoint.h5"));
+    o.resume = (dir / "none.h5").string();
+    CHECK_THROWS_WITH(RunScene(o), Catch::Contains("no such checkpoint file"));
+}

@@ -221,3 +221,18 @@ TEST_CASE("A loaded bed is checked for plausibility: inside its bin and at rest"
     CHECK_THROWS_WITH(LoadSceneBed(s, "rebuild it"),
                       Catch::Contains("/bed/velocity row 5") && Catch::Contains("no settled bed's speed"));
 }
+
+TEST_CASE("A bin smaller than one particle is refused naming the scene and the bed keys", "[scene][bed]")
+{
+    const auto dir = ScratchDir("bed_tiny");
+    std::string text;
+    {
+        std::ifstream in(BedScene(dir, 1, 1));
+        text.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    }
+    const auto h = text.find("hi: [0.24, 0.1, 0.3]");
+    REQUIRE(h != std::string::npos);
+    text.replace(h, 20, "hi: [0.01, 0.1, 0.3]");
+    CHECK_THROWS_WITH(BuildBed(LoadScene(WriteText(dir, "tiny.yaml", text))),
+                      Catch::Contains("tiny.yaml: bed.box") && Catch::Contains("smaller than one particle"));
+}
