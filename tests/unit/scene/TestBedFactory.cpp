@@ -49,6 +49,20 @@ bed:
 solver: {rayleigh_fraction: 0.2, end_time: 0.01}
 )");
 }
+std::string ReadText(const std::string& path)
+{
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// `text` with its first `from` replaced by `to`.
+std::string Replaced(const std::string& text, const std::string& from, const std::string& to)
+{
+    std::string out = text;
+    const auto at = out.find(from);
+    REQUIRE(at != std::string::npos);
+    return out.replace(at, from.size(), to);
+}
 } // namespace
 
 TEST_CASE("A tiled bed repeats its block, settles, and reports its density and surface", "[scene][bed]")
@@ -173,14 +187,8 @@ TEST_CASE("A bed is settled only once its grains have fallen and come to rest; a
     // With a threshold any fill at rest is below (1 kJ), a settling that stops at its first check
     // (0.01 s) saves grains in mid-air. It must run at least the fill's free-fall time.
     const auto dir = ScratchDir("bed_fallen");
-    std::string text;
-    {
-        std::ifstream in(BedScene(dir, 1, 1));
-        text.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    }
-    const auto at = text.find("kinetic_energy: 1.0e-3");
-    REQUIRE(at != std::string::npos);
-    text.replace(at, 22, "kinetic_energy: 1000.0");
+    std::string text = ReadText(BedScene(dir, 1, 1));
+    text = Replaced(text, "kinetic_energy: 1.0e-3", "kinetic_energy: 1000.0");
     const SavedBed bed = BuildBed(LoadScene(WriteText(dir, "loose.yaml", text)));
     // The same fill settled to 1 mJ stands at about 8 cm; a fill stopped in mid-air at 0.01 s would
     // stand near the lattice's 10 cm.
@@ -191,13 +199,8 @@ TEST_CASE("A bed is settled only once its grains have fallen and come to rest; a
     CHECK(bed.settled);
     // A fill may stand above the box while it settles, but not the settled bed: four layers of this
     // fill settle to about 0.3 m in a box 0.2 m tall.
-    const auto l = text.find("layers: 1");
-    REQUIRE(l != std::string::npos);
-    std::string tall = text;
-    tall.replace(l, 9, "layers: 4");
-    const auto h = tall.find("hi: [0.24, 0.1, 0.3]");
-    REQUIRE(h != std::string::npos);
-    tall.replace(h, 20, "hi: [0.24, 0.1, 0.2]");
+    const std::string tall = Replaced(Replaced(text, "layers: 1", "layers: 4"), "hi: [0.24, 0.1, 0.3]",
+                                      "hi: [0.24, 0.1, 0.2]");
     CHECK_THROWS_WITH(BuildBed(LoadScene(WriteText(dir, "tall.yaml", tall))),
                       Catch::Contains("tall.yaml") && Catch::Contains("settled surface stands at") &&
                           Catch::Contains("above the box top"));
@@ -225,14 +228,8 @@ TEST_CASE("A loaded bed is checked for plausibility: inside its bin and at rest"
 TEST_CASE("A bin smaller than one particle is refused naming the scene and the bed keys", "[scene][bed]")
 {
     const auto dir = ScratchDir("bed_tiny");
-    std::string text;
-    {
-        std::ifstream in(BedScene(dir, 1, 1));
-        text.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    }
-    const auto h = text.find("hi: [0.24, 0.1, 0.3]");
-    REQUIRE(h != std::string::npos);
-    text.replace(h, 20, "hi: [0.01, 0.1, 0.3]");
+    std::string text = ReadText(BedScene(dir, 1, 1));
+    text = Replaced(text, "hi: [0.24, 0.1, 0.3]", "hi: [0.01, 0.1, 0.3]");
     CHECK_THROWS_WITH(BuildBed(LoadScene(WriteText(dir, "tiny.yaml", text))),
                       Catch::Contains("tiny.yaml: bed.box") && Catch::Contains("smaller than one particle"));
 }
