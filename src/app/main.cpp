@@ -3,6 +3,7 @@
 #include "SceneCommands.h"
 #include "SettleCommand.h"
 #include "WheelCommand.h"
+#include "io/ResultFile.h"
 
 #include <cstdio>
 #include <cstring>
@@ -14,7 +15,7 @@ namespace
 {
 void Usage()
 {
-    std::puts("usage: grit COMMAND [options]   (grit COMMAND --help for each)\n"
+    std::puts("usage: grit COMMAND [options]   (grit COMMAND --help for each; grit --version)\n"
               "  run SCENE     run a scene file, writing HDF5 results, snapshots and checkpoints\n"
               "  bed SCENE     build and save the scene's settled bed\n"
               "  check SCENE   validate a scene without running it\n"
@@ -38,6 +39,11 @@ int main(int argc, char** argv)
             return argc < 2 ? kExitUsage : kExitOk;
         }
         const char* c = argv[1];
+        if (!std::strcmp(c, "--version") || !std::strcmp(c, "version"))
+        {
+            std::printf("grit %s (commit %s)\n", GritVersion().c_str(), GritCommit().c_str());
+            return kExitOk;
+        }
         if (!std::strcmp(c, "run")) return RunMain(argc, argv);
         if (!std::strcmp(c, "bed")) return BedMain(argc, argv);
         if (!std::strcmp(c, "check")) return CheckMain(argc, argv);

@@ -55,6 +55,11 @@ set -e
 [[ "$msg" == *"jkr_pull_off.yaml: solver.end_time = 0.006 s at a time step of 1e-15 s is 6e+12 steps"* ]] ||
   { echo "no warning for a run of 6e12 steps: '$msg'"; exit 1; }
 
+# grit --version names the version and the commit the results record.
+ver=$("$grit" --version)
+commit=$(/usr/bin/python3 -c "import h5py, sys; print(h5py.File(sys.argv[1], 'r').attrs['git_commit'].decode())" "$work/drop/result.h5")
+[[ "$ver" == "grit "*"(commit $commit)" ]] || { echo "grit --version: '$ver', results record '$commit'"; exit 1; }
+
 # grit check counts the warnings it printed on its summary line.
 line=$("$grit" check "$src/tests/scenes/jkr_pull_off.yaml" --set pairs.0.static_friction=50 2>/dev/null | head -1)
 [[ "$line" == *"2 expectations; 1 warning)" ]] || { echo "grit check's summary line: '$line'"; exit 1; }
