@@ -45,8 +45,8 @@ void HertzMindlinModel::Compute(const ContactBatch& batch) const
         const Real a = parts::HertzContactRadius(b.Rstar[k], delta);
         // Eq. 1's elastic force is the paper's F_n: it also limits friction and rolling.
         const Real Fel = parts::HertzForce(c.Estar, a, delta);
-        const parts::ContactForce f = parts::MindlinContact(c, a, Fel, Fel, clip, b.normal[k], b.relativeVelocity[k],
-                                                            vs[k], b.mstar[k], b.dt, hist);
+        const parts::ContactForce f = parts::MindlinContact(
+            c, a, Fel, Fel, clip, b.normal[k], b.relativeVelocity[k], vs[k], b.mstar[k], b.dt, hist);
         b.force[k] = f.force;
         b.rollingLoad[k] = f.rollingLoad;
         b.touching[k] = 1;

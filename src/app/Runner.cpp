@@ -79,12 +79,14 @@ RunOutcome RunScene(const RunOptions& opt)
     // when asked.
     const bool resuming = !opt.resume.empty();
     Require(!resuming || std::filesystem::is_regular_file(opt.resume), "--resume ", opt.resume,
-            std::filesystem::is_directory(opt.resume) ? ": is a folder; give its checkpoint, e.g. --resume " +
-                                                            (std::filesystem::path(opt.resume) / "checkpoint.h5").string()
-                                                      : std::string(": no such checkpoint file"));
+            std::filesystem::is_directory(opt.resume)
+                ? ": is a folder; give its checkpoint, e.g. --resume " +
+                      (std::filesystem::path(opt.resume) / "checkpoint.h5").string()
+                : std::string(": no such checkpoint file"));
     std::filesystem::path dir = opt.outDir;
     if (dir.empty())
-        dir = resuming ? std::filesystem::absolute(opt.resume).parent_path() : std::filesystem::path("grit-out");
+        dir = resuming ? std::filesystem::absolute(opt.resume).parent_path()
+                       : std::filesystem::path("grit-out");
     Require(!std::filesystem::exists(dir) || std::filesystem::is_directory(dir), "-o ", dir.string(),
             ": exists and is not a folder");
     std::filesystem::create_directories(dir);
@@ -166,8 +168,8 @@ RunOutcome RunScene(const RunOptions& opt)
         {
             h5::File f(out.resultPath, h5::Mode::ReadOnly);
             const std::string id = h5::HasAttr(f.Id(), "run_id") ? h5::GetAttrString(f.Id(), "run_id") : "";
-            Require(id == cp.runId, opt.resume, ": the checkpoint is of run ", cp.runId, ", but ", out.resultPath,
-                    " is of ", id.empty() ? std::string("a run without an id") : "run " + id,
+            Require(id == cp.runId, opt.resume, ": the checkpoint is of run ", cp.runId, ", but ",
+                    out.resultPath, " is of ", id.empty() ? std::string("a run without an id") : "run " + id,
                     " (the folder was written by another run since): run the case again from the start");
         }
         runId = cp.runId;

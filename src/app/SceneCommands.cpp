@@ -370,36 +370,35 @@ int InfoMain(int argc, char** argv)
 
 int TestMain(int argc, char** argv)
 {
-    return Command(
-        argc, argv, "test", kTestHelp, false, "expected one or more scene files",
-        [&](const Args& a)
-        {
-            int failed = 0;
-            for (const auto& file : a.positional)
-            {
-                RunOptions o;
-                o.scene = file;
-                o.overrides = a.overrides;
-                o.outDir = (std::filesystem::path(a.outDir.empty() ? "grit-out" : a.outDir) /
-                            std::filesystem::path(file).stem())
-                               .string();
-                o.threads = a.threads;
-                o.progress = false;
-                o.force = true; // verification runs are scratch: each run replaces the last
-                const RunOutcome r = RunScene(o);
-                std::printf("== %s (%.1f s)\n", file.c_str(), r.wallSeconds);
-                if (r.expectations.empty())
-                {
-                    std::printf("FAIL  %s has no expect block\n", file.c_str());
-                    ++failed;
-                }
-                std::fputs(FormatExpectations(r.expectations).c_str(), stdout);
-                for (const auto& e : r.expectations)
-                    failed += e.pass ? 0 : 1;
-            }
-            std::printf("%s: %d failed\n", failed ? "FAILED" : "passed", failed);
-            return failed ? kExitFailed : kExitOk;
-        });
+    return Command(argc, argv, "test", kTestHelp, false, "expected one or more scene files",
+                   [&](const Args& a)
+                   {
+                       int failed = 0;
+                       for (const auto& file : a.positional)
+                       {
+                           RunOptions o;
+                           o.scene = file;
+                           o.overrides = a.overrides;
+                           o.outDir = (std::filesystem::path(a.outDir.empty() ? "grit-out" : a.outDir) /
+                                       std::filesystem::path(file).stem())
+                                          .string();
+                           o.threads = a.threads;
+                           o.progress = false;
+                           o.force = true; // verification runs are scratch: each run replaces the last
+                           const RunOutcome r = RunScene(o);
+                           std::printf("== %s (%.1f s)\n", file.c_str(), r.wallSeconds);
+                           if (r.expectations.empty())
+                           {
+                               std::printf("FAIL  %s has no expect block\n", file.c_str());
+                               ++failed;
+                           }
+                           std::fputs(FormatExpectations(r.expectations).c_str(), stdout);
+                           for (const auto& e : r.expectations)
+                               failed += e.pass ? 0 : 1;
+                       }
+                       std::printf("%s: %d failed\n", failed ? "FAILED" : "passed", failed);
+                       return failed ? kExitFailed : kExitOk;
+                   });
 }
 
 } // namespace grit

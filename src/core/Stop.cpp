@@ -38,7 +38,10 @@ void ThrowIfStopped(const std::string& what)
 {
     const int sig = StopSignal();
     if (sig == 0) return;
-    throw Interrupted(sig, std::string("stopped by ") + (sig == SIGTERM ? "SIGTERM" : sig == SIGINT ? "SIGINT" : "a signal") +
+    throw Interrupted(sig, std::string("stopped by ") +
+                               (sig == SIGTERM  ? "SIGTERM"
+                                : sig == SIGINT ? "SIGINT"
+                                                : "a signal") +
                                " " + what);
 }
 

@@ -26,11 +26,11 @@ struct ContactBatch
     /// The same relative velocity at mid-step, the one the positions drifted with over the step
     /// (m/s): the tangential spring advances by its tangential part times dt. Null: relativeVelocity.
     const Vec3* springVelocity = nullptr;
-    const Real* Rstar = nullptr;            ///< equivalent radius (Eq. 2), m
-    const Real* mstar = nullptr;            ///< equivalent mass (Eq. 5), kg
-    const std::uint32_t* pair = nullptr;    ///< material pair index (MaterialTable::PairIndex)
-    const PairCoeffs* pairs = nullptr;      ///< all pair coefficients, indexed by `pair`
-    Real* history = nullptr;                ///< HistorySize() values per contact, contiguous
+    const Real* Rstar = nullptr;         ///< equivalent radius (Eq. 2), m
+    const Real* mstar = nullptr;         ///< equivalent mass (Eq. 5), kg
+    const std::uint32_t* pair = nullptr; ///< material pair index (MaterialTable::PairIndex)
+    const PairCoeffs* pairs = nullptr;   ///< all pair coefficients, indexed by `pair`
+    Real* history = nullptr;             ///< HistorySize() values per contact, contiguous
     // --- outputs ---
     Vec3* force = nullptr;            ///< total contact force on i, N (j receives -force)
     Real* rollingLoad = nullptr;      ///< mu_r * F_load, N: the rolling torque of Eq. 11 per metre of arm

@@ -121,7 +121,8 @@ inline ContactForce MindlinContact(const PairCoeffs& c, Real a, Real Fel, Real l
     Real Fn = Fel - c.dampN * am * vn;
     if (clip && Fn < 0) Fn = 0;
     const Vec3 vt = v - vn * n;
-    const Vec3 Ft = MindlinTangential(hist, n, vt, vs, dt, TangentialStiffness(c.Gstar, a), c.dampT * am, c.mus, load);
+    const Vec3 Ft =
+        MindlinTangential(hist, n, vt, vs, dt, TangentialStiffness(c.Gstar, a), c.dampT * am, c.mus, load);
     return {Fn * n + Ft, RollingLoad(c.mur, load)};
 }
 

@@ -139,7 +139,8 @@ inline Vec3 BodyAxis(const Quat& q, int k)
                                                        const Quat& q0, const Mat3& R1)
 {
     const int k = p.symmetryAxis[c];
-    if (k < 0) return 0.5 * (AngularVelocityR(p, c, L, q0.toRotationMatrix()) + AngularVelocityR(p, c, L, R1));
+    if (k < 0)
+        return 0.5 * (AngularVelocityR(p, c, L, q0.toRotationMatrix()) + AngularVelocityR(p, c, L, R1));
     const Vec3& invI = p.invInertia[c];
     const Real ip = invI[(k + 1) % 3], dk = invI[k] - ip;
     const Vec3 e0 = BodyAxis(q0, k), e1 = R1.col(k);

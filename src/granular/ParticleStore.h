@@ -22,7 +22,7 @@ struct SphereKinematics
     Vec3 w = Vec3::Zero();   ///< owner's contact angular velocity, rad/s
     MaterialId material = 0;
     std::uint32_t owner = 0;
-    bool centred = true; ///< arm is zero (a lone sphere at its clump's COM)
+    bool centred = true;    ///< arm is zero (a lone sphere at its clump's COM)
     Vec3 vm = Vec3::Zero(); ///< the centre's displacement over the last drift / dt, m/s
     Vec3 wm = Vec3::Zero(); ///< owner's angular velocity over the last drift (mid-step), rad/s
 };

@@ -213,8 +213,9 @@ void GranularWorld::RequireModestOverlaps() const
         if (periodic) d = image(d);
         const Real delta = A.r + B.r - d.norm(), r = std::min(A.r, B.r);
         if (delta > f * r)
-            fail("particle " + std::to_string(P.id[A.owner]) + " and particle " + std::to_string(P.id[B.owner]), delta,
-                 r);
+            fail("particle " + std::to_string(P.id[A.owner]) + " and particle " +
+                     std::to_string(P.id[B.owner]),
+                 delta, r);
     }
     // Planes are the bin's: a particle deep in one is misplaced. A rigid body's mesh (a wheel set at a
     // clearance above the bed's mean surface) can start in grains standing above that surface: a
@@ -229,7 +230,8 @@ void GranularWorld::RequireModestOverlaps() const
         if (!(delta > f * A.r)) continue;
         const std::size_t wall = KeyWall(mWallContacts.key[k]);
         if (dynamic_cast<const PlaneWall*>(mWalls[wall].get()))
-            fail("particle " + std::to_string(P.id[A.owner]) + " and wall " + std::to_string(wall), delta, A.r);
+            fail("particle " + std::to_string(P.id[A.owner]) + " and wall " + std::to_string(wall), delta,
+                 A.r);
         ++deep;
         if (delta / A.r > deepest)
         {
@@ -271,11 +273,11 @@ void GranularWorld::RequireFiniteState(bool midStep) const
     s << (fast ? "a particle moves faster than solver.max_speed = " + std::to_string(mMaxSpeed) +
                      " m/s (a bound of the scene's speeds; set it for a faster scene) "
                : std::string("the state became non-finite "))
-      << (midStep ? "during step " : "by the end of step ")
-      << (midStep ? mStep + 1 : mStep) << (midStep ? " (from t = " : " (t = ") << mTime << " s): particle "
-      << c << " (id " << P.id[c] << ") has position " << v(P.position[c]) << " m, velocity "
-      << v(P.velocity[c]) << " m/s, angular momentum " << v(P.angularMomentum[c])
-      << " kg m^2/s. The time step is " << mDt << " s";
+      << (midStep ? "during step " : "by the end of step ") << (midStep ? mStep + 1 : mStep)
+      << (midStep ? " (from t = " : " (t = ") << mTime << " s): particle " << c << " (id " << P.id[c]
+      << ") has position " << v(P.position[c]) << " m, velocity " << v(P.velocity[c])
+      << " m/s, angular momentum " << v(P.angularMomentum[c]) << " kg m^2/s. The time step is " << mDt
+      << " s";
     if (rayleigh > 0 && std::isfinite(rayleigh)) s << " (" << mDt / rayleigh << " x the Rayleigh step)";
     s << "; a step too large for the stiffest contact, or a material or particle value far out of "
          "range (stiffness, density, radius, gravity), blows a run up like this";

@@ -180,7 +180,8 @@ private:
     std::vector<Vec3> mReference;               // sphere positions at the last rebuild
     Real mDt = 0, mTime = 0, mSkin = 0, mRange = 0;
     Real mSpringDt = 0;
-    Real mMaxSpeed = 0; ///< m/s, the bound RequireFiniteState applies (0: none), fixed at step 0 ///< time the tangential springs advance over in ComputeForces, s: mDt, 0 in Prepare
+    Real mMaxSpeed = 0; ///< m/s, the bound RequireFiniteState applies (0: none), fixed at step 0 ///< time
+                        ///< the tangential springs advance over in ComputeForces, s: mDt, 0 in Prepare
     std::uint64_t mStep = 0;
     std::size_t mRebuilds = 0, mStepsSinceRebuild = 0;
     bool mDirty = true;

@@ -31,7 +31,8 @@ bool TryCreate(const std::string& path)
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
     if (fd < 0)
     {
-        Require(errno == EEXIST, "output folder: cannot create the lock file '", path, "': ", std::strerror(errno));
+        Require(errno == EEXIST, "output folder: cannot create the lock file '", path,
+                "': ", std::strerror(errno));
         return false;
     }
     const std::string text = std::to_string(::getpid()) + " " + HostName() + "\n";
@@ -57,12 +58,14 @@ OutputLock::OutputLock(const std::string& dir) : mPath(dir + "/grit.lock")
         const bool mine = host == HostName();
         const bool alive = pid > 0 && (!mine || ::kill(pid_t(pid), 0) == 0 || errno == EPERM);
         if (alive)
-            Fail("output folder '", dir, "' is being written by process ", pid, " on ", host.empty() ? "?" : host,
-                 " (lock file ", mPath, "); wait for it to finish, or choose another folder with -o");
+            Fail("output folder '", dir, "' is being written by process ", pid, " on ",
+                 host.empty() ? "?" : host, " (lock file ", mPath,
+                 "); wait for it to finish, or choose another folder with -o");
         // Stale: its process is gone. Remove it and try again (another process may win the race).
         std::remove(mPath.c_str());
     }
-    Fail("output folder '", dir, "': could not take the lock file ", mPath, " (another process keeps taking it)");
+    Fail("output folder '", dir, "': could not take the lock file ", mPath,
+         " (another process keeps taking it)");
 }
 
 OutputLock::~OutputLock()

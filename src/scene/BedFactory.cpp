@@ -314,14 +314,16 @@ void RequirePlausibleBed(const Scene& s, const SavedBed& bed)
     for (std::size_t c = 0; c < bed.position.size(); ++c)
     {
         const Vec3& x = bed.position[c];
-        const bool inside = x.x() >= b.lo.x() - reach && x.x() <= b.hi.x() + reach && x.y() >= b.lo.y() - reach &&
-                            x.y() <= b.hi.y() + reach && x.z() >= b.lo.z() - reach && x.z() <= b.hi.z() + reach;
-        Require(inside, s.file, ": bed.file: '", b.file, "': /bed/position row ", c, " (", x.x(), ", ", x.y(), ", ",
-                x.z(), ") m lies outside the bin bed.box; the file is damaged or not this scene's bed");
-        Require(bed.velocity[c].norm() <= kMaxBedSpeed && bed.angularVelocity[c].norm() * reach <= kMaxBedSpeed,
-                s.file, ": bed.file: '", b.file, "': /bed/velocity row ", c, " moves at ", bed.velocity[c].norm(),
-                " m/s (or spins as fast), no settled bed's speed (at most ", kMaxBedSpeed,
-                " m/s); the file is damaged or not a settled bed");
+        const bool inside = x.x() >= b.lo.x() - reach && x.x() <= b.hi.x() + reach &&
+                            x.y() >= b.lo.y() - reach && x.y() <= b.hi.y() + reach &&
+                            x.z() >= b.lo.z() - reach && x.z() <= b.hi.z() + reach;
+        Require(inside, s.file, ": bed.file: '", b.file, "': /bed/position row ", c, " (", x.x(), ", ", x.y(),
+                ", ", x.z(), ") m lies outside the bin bed.box; the file is damaged or not this scene's bed");
+        Require(bed.velocity[c].norm() <= kMaxBedSpeed &&
+                    bed.angularVelocity[c].norm() * reach <= kMaxBedSpeed,
+                s.file, ": bed.file: '", b.file, "': /bed/velocity row ", c, " moves at ",
+                bed.velocity[c].norm(), " m/s (or spins as fast), no settled bed's speed (at most ",
+                kMaxBedSpeed, " m/s); the file is damaged or not a settled bed");
     }
 }
 

@@ -12,9 +12,9 @@
 
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <limits>
 
 using namespace grit;
 using namespace grit::test;
@@ -469,8 +469,9 @@ TEST_CASE("A folder being written is locked: a second writer is refused, a dead 
     gethostname(host, sizeof host - 1);
     // A live writer: this process itself, as another grit would be.
     WriteText(dir / "out", "grit.lock", std::to_string(getpid()) + " " + host + "\n");
-    CHECK_THROWS_WITH(RunScene(o), Catch::Contains("is being written by process " + std::to_string(getpid())) &&
-                                       Catch::Contains("grit.lock"));
+    CHECK_THROWS_WITH(RunScene(o),
+                      Catch::Contains("is being written by process " + std::to_string(getpid())) &&
+                          Catch::Contains("grit.lock"));
     CHECK(Bytes(first.resultPath) == before);
     // A writer that died (SIGKILL, a crash) left its lock: the next run takes it over.
     const pid_t child = fork();
@@ -482,7 +483,8 @@ TEST_CASE("A folder being written is locked: a second writer is refused, a dead 
     CHECK_FALSE(std::filesystem::exists(dir / "out" / "grit.lock"));
 }
 
-TEST_CASE("A resume writes the folder -o names, which must hold the checkpoint's own run", "[app][output][checkpoint]")
+TEST_CASE("A resume writes the folder -o names, which must hold the checkpoint's own run",
+          "[app][output][checkpoint]")
 {
     const auto dir = ScratchDir("resume-folder");
     RunOutcome r;
@@ -518,7 +520,8 @@ TEST_CASE("A resume writes the folder -o names, which must hold the checkpoint's
     CHECK(Bytes(dir / "out" / "result.h5") == newer);
 }
 
-TEST_CASE("A resume from a folder or from nothing names the --resume argument and what to give", "[app][checkpoint]")
+TEST_CASE("A resume from a folder or from nothing names the --resume argument and what to give",
+          "[app][checkpoint]")
 {
     const auto dir = ScratchDir("resume-arg");
     RunOptions o;

@@ -94,7 +94,8 @@ TEST_CASE("JKR force-overlap curve matches Eqs. 12-13 in overlap and across the 
         const Real f = ModelForce(model, c, delta, Rstar, hist, touching);
         INFO("delta = " << delta);
         CHECK(touching);
-        CHECK(f == Approx(JkrForce(ContactRadiusBisect(delta, c.Estar, Rstar), c.Estar, Rstar)).epsilon(1e-9));
+        CHECK(f ==
+              Approx(JkrForce(ContactRadiusBisect(delta, c.Estar, Rstar), c.Estar, Rstar)).epsilon(1e-9));
     }
     // Beyond delta_c: nothing, and the history is released.
     std::vector<Real> hist = {1e-6, 2e-6, 0, 0.01};

@@ -84,9 +84,11 @@ TEST_CASE("Particles placed deep in each other or in a wall are refused at the s
     };
     const Vec3 up(0, 0, 0.5);
     // Two at one point; overlapping by half a radius; one half embedded in the plane.
-    CHECK_THROWS_WITH(world(up, up, 0.1)->Step(), Catch::Contains("particles start overlapping: particle 0 and particle 1"));
+    CHECK_THROWS_WITH(world(up, up, 0.1)->Step(),
+                      Catch::Contains("particles start overlapping: particle 0 and particle 1"));
     CHECK_THROWS_WITH(world(up, up + Vec3(1.5 * r, 0, 0), 0.1)->Step(),
-                      Catch::Contains("particle 0 and particle 1 by 0.005 m") && Catch::Contains("max_initial_overlap"));
+                      Catch::Contains("particle 0 and particle 1 by 0.005 m") &&
+                          Catch::Contains("max_initial_overlap"));
     CHECK_THROWS_WITH(world(Vec3(0, 0, 0.5 * r), up, 0.1)->Step(), Catch::Contains("particle 0 and wall 0"));
     // Touching within the bound, and any overlap with the check off, start normally.
     CHECK_NOTHROW(world(up, up + Vec3(1.95 * r, 0, 0), 0.1)->Step());
@@ -121,7 +123,7 @@ TEST_CASE("A blow-up without NaN (a step far beyond the stable one) stops the ru
     };
     // The default bound: 10 m/s + 10 x 0.5 m/s here; they leave at about 80 m/s.
     CHECK_THROWS_WITH(run(7.7, -1), Catch::Contains("faster than solver.max_speed") &&
-                                         Catch::Contains("particle") && Catch::Contains("Rayleigh step"));
+                                        Catch::Contains("particle") && Catch::Contains("Rayleigh step"));
     // Without the bound it runs on, having gained energy; at a stable step it conserves it.
     CHECK(run(7.7, 0) > 1e4);
     CHECK(run(0.2, -1) == Approx(1.0).epsilon(1e-3));

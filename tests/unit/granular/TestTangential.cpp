@@ -18,8 +18,8 @@ struct Impact
     Real R, E, nu, rho, e, mu;
     Real Mass() const { return rho * 4.0 / 3.0 * kPi * R * R * R; }
     Real Inertia() const { return 0.4 * Mass() * R * R; }
-    Real Estar() const { return E / (1 - nu * nu); }                  // rigid plane: 1/E* = (1-nu^2)/E
-    Real Gstar() const { return E / (2 * (1 + nu)) / (2 - nu); }      // 1/G* = (2-nu)/G
+    Real Estar() const { return E / (1 - nu * nu); }             // rigid plane: 1/E* = (1-nu^2)/E
+    Real Gstar() const { return E / (2 * (1 + nu)) / (2 - nu); } // 1/G* = (2-nu)/G
     Real Beta() const { return -std::log(e) / std::hypot(std::log(e), kPi); } // Eq. 6
 };
 
@@ -183,8 +183,9 @@ TEST_CASE("Oblique impacts on a plane across stick, micro-slip and gross sliding
         // Spins are compared relative to their value, with a margin of the rolling spin v_x / R for
         // the sticking impacts at e = 1 that leave with almost none.
         const Real spinScale = vx0 / p.R;
-        INFO("e = " << e << ", tan(theta)/mu = " << ratio << ": reference spin " << ref.wy << " (at 2h " << ref2.wy
-                    << "), tangential restitution " << ref.vx / vx0 << " (" << ref2.vx / vx0 << ")");
+        INFO("e = " << e << ", tan(theta)/mu = " << ratio << ": reference spin " << ref.wy << " (at 2h "
+                    << ref2.wy << "), tangential restitution " << ref.vx / vx0 << " (" << ref2.vx / vx0
+                    << ")");
         REQUIRE(std::abs(ref.vx - ref2.vx) < 2e-4 * vx0);
         REQUIRE(std::abs(ref.wy - ref2.wy) < 5e-4 * std::abs(ref.wy) + 1e-4 * spinScale);
         for (Real fraction : {0.05, 0.025})
@@ -208,7 +209,8 @@ TEST_CASE("Gross sliding: rigid-body theory, tangential impulse mu times the nor
           "against the slip at every step",
           "[tangential][friction]")
 {
-    SECTION("impacts at tan(theta) = 4 mu (1 + e): e_t = 1 - mu (1 + e) / tan(theta), w' = 2.5 mu (1 + e) v_n / R")
+    SECTION("impacts at tan(theta) = 4 mu (1 + e): e_t = 1 - mu (1 + e) / tan(theta), w' = 2.5 mu (1 + e) "
+            "v_n / R")
     {
         const Real e = GENERATE(1.0, 0.5, 0.15);
         const Impact p{0.005, 1e8, 0.25, 2500, e, 0.3};

@@ -1,8 +1,8 @@
 // Golden files for every built-in contact model: one contact driven through a fixed scripted history
-// (loading, tangential reversals, sliding, separation, JKR attraction across the gap) and every output of every step
-// compared with tests/golden/contact/<model>.csv. The analytic tests prove the laws; these catch any
-// change of a model's numbers, intended or not. Regenerate on purpose only, with tools/regen_golden
-// (it sets GRIT_WRITE_GOLDEN=1, and this test then writes the files instead of comparing).
+// (loading, tangential reversals, sliding, separation, JKR attraction across the gap) and every output of
+// every step compared with tests/golden/contact/<model>.csv. The analytic tests prove the laws; these catch
+// any change of a model's numbers, intended or not. Regenerate on purpose only, with tools/regen_golden (it
+// sets GRIT_WRITE_GOLDEN=1, and this test then writes the files instead of comparing).
 #include "../granular/Helpers.h"
 
 #include <catch2/catch.hpp>

@@ -181,8 +181,9 @@ TEST_CASE("A periodic bed under tilted gravity is not mistaken for an unstable o
     CHECK_NOTHROW(BuildBed(tilted));
 }
 
-TEST_CASE("A bed is settled only once its grains have fallen and come to rest; a fill above its box is refused",
-          "[scene][bed]")
+TEST_CASE(
+    "A bed is settled only once its grains have fallen and come to rest; a fill above its box is refused",
+    "[scene][bed]")
 {
     // With a threshold any fill at rest is below (1 kJ), a settling that stops at its first check
     // (0.01 s) saves grains in mid-air. It must run at least the fill's free-fall time.
@@ -199,8 +200,8 @@ TEST_CASE("A bed is settled only once its grains have fallen and come to rest; a
     CHECK(bed.settled);
     // A fill may stand above the box while it settles, but not the settled bed: four layers of this
     // fill settle to about 0.3 m in a box 0.2 m tall.
-    const std::string tall = Replaced(Replaced(text, "layers: 1", "layers: 4"), "hi: [0.24, 0.1, 0.3]",
-                                      "hi: [0.24, 0.1, 0.2]");
+    const std::string tall =
+        Replaced(Replaced(text, "layers: 1", "layers: 4"), "hi: [0.24, 0.1, 0.3]", "hi: [0.24, 0.1, 0.2]");
     CHECK_THROWS_WITH(BuildBed(LoadScene(WriteText(dir, "tall.yaml", tall))),
                       Catch::Contains("tall.yaml") && Catch::Contains("settled surface stands at") &&
                           Catch::Contains("above the box top"));
@@ -215,9 +216,9 @@ TEST_CASE("A loaded bed is checked for plausibility: inside its bin and at rest"
     SavedBed bad = built;
     bad.position[3].x() = 1e200;
     SaveBed(s.bed->file, bad);
-    CHECK_THROWS_WITH(LoadSceneBed(s, "rebuild it"), Catch::Contains("bed.yaml") && Catch::Contains("bed.h5") &&
-                                                         Catch::Contains("/bed/position row 3") &&
-                                                         Catch::Contains("outside the bin"));
+    CHECK_THROWS_WITH(LoadSceneBed(s, "rebuild it"),
+                      Catch::Contains("bed.yaml") && Catch::Contains("bed.h5") &&
+                          Catch::Contains("/bed/position row 3") && Catch::Contains("outside the bin"));
     bad = built;
     bad.velocity[5] = Vec3(1e6, 0, 0);
     SaveBed(s.bed->file, bad);

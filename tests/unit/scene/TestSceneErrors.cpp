@@ -268,7 +268,8 @@ TEST_CASE("The reader refuses what it cannot read in bounded time and memory", "
             bomb += (j ? ", *a" : "*a") + std::to_string(k - 1);
         bomb += "]\n";
     }
-    CHECK_THAT(ErrorOf(std::string(kMinimalScene) + bomb), Catch::Contains("scene.yaml") && Catch::Contains("aliases"));
+    CHECK_THAT(ErrorOf(std::string(kMinimalScene) + bomb),
+               Catch::Contains("scene.yaml") && Catch::Contains("aliases"));
     std::string nested = "variables:\n  " + bomb;
     for (std::size_t at = nested.find("\nlol"); at != std::string::npos; at = nested.find("\nlol", at + 1))
         nested.insert(at + 1, "  ");
@@ -279,20 +280,25 @@ TEST_CASE("The reader refuses what it cannot read in bounded time and memory", "
     std::filesystem::create_directories(dir / "adir");
     const std::string fifo = (dir / "fifo").string();
     REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
-    for (const std::string& target : {(dir / "adir").string(), std::string("/dev/zero"), std::string("/dev/urandom"), fifo})
+    for (const std::string& target :
+         {(dir / "adir").string(), std::string("/dev/zero"), std::string("/dev/urandom"), fifo})
     {
-        const std::string file = WriteText(dir, "s.yaml", std::string(kMinimalScene) + "include: " + target + "\n");
+        const std::string file =
+            WriteText(dir, "s.yaml", std::string(kMinimalScene) + "include: " + target + "\n");
         INFO(target);
         CHECK_THROWS_WITH(LoadScene(file, {}), Catch::Contains("s.yaml:") && Catch::Contains("include") &&
                                                    Catch::Contains("is not a regular file"));
     }
     const std::string empty = WriteText(dir, "e.yaml", std::string(kMinimalScene) + "include: ''\n");
-    CHECK_THROWS_WITH(LoadScene(empty, {}), Catch::Contains("e.yaml:") && Catch::Contains("include: an empty file name"));
+    CHECK_THROWS_WITH(LoadScene(empty, {}),
+                      Catch::Contains("e.yaml:") && Catch::Contains("include: an empty file name"));
     // A directory given as the scene itself.
-    CHECK_THROWS_WITH(LoadScene((dir / "adir").string(), {}), Catch::Contains("is not a regular file (a directory)"));
+    CHECK_THROWS_WITH(LoadScene((dir / "adir").string(), {}),
+                      Catch::Contains("is not a regular file (a directory)"));
 }
 
-TEST_CASE("Checking a scene runs no code of a plugin library it names, unless asked", "[scene][hostile][plugins]")
+TEST_CASE("Checking a scene runs no code of a plugin library it names, unless asked",
+          "[scene][hostile][plugins]")
 {
     const auto dir = ScratchDir("check-plugin");
     const std::string marker = (dir / "loaded.txt").string();
