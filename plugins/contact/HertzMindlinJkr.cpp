@@ -36,10 +36,12 @@ void HertzMindlinJkrModel::Compute(const ContactBatch& batch) const
         // The elastic normal force (N) and, in touch, what limits friction and rolling (N).
         Real Fel = 0, load = 0;
         bool acts = delta > 0;
+        // The Hertz radius sqrt(R* delta) (m) of the damping and tangential stiffness, in overlap.
+        const Real aHertz = acts ? parts::HertzContactRadius(R, delta) : 0.0;
         if (c.gamma <= 0)
         {
             // Hertz (Eq. 1) exactly as hertz_mindlin computes it.
-            if (acts) Fel = load = parts::HertzForce(c.Estar, parts::HertzContactRadius(R, delta), delta);
+            if (acts) Fel = load = parts::HertzForce(c.Estar, aHertz, delta);
         }
         else
         {
@@ -81,9 +83,8 @@ void HertzMindlinJkrModel::Compute(const ContactBatch& batch) const
             continue;
         }
         // Damping and the tangential spring as Hertz-Mindlin's, at the Hertz radius sqrt(R* delta).
-        const parts::ContactForce f =
-            parts::MindlinContact(c, parts::HertzContactRadius(R, delta), Fel, load, false, b.normal[k],
-                                  b.relativeVelocity[k], vs[k], b.mstar[k], b.dt, hist);
+        const parts::ContactForce f = parts::MindlinContact(
+            c, aHertz, Fel, load, false, b.normal[k], b.relativeVelocity[k], vs[k], b.mstar[k], b.dt, hist);
         b.force[k] = f.force;
         b.rollingLoad[k] = f.rollingLoad;
     }

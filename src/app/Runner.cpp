@@ -136,8 +136,9 @@ RunOutcome RunScene(const RunOptions& opt)
     { return priorWall + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     // The bed's fingerprint, for the result, every checkpoint and a resume's check.
     const std::string bed = sim.Bed() ? BedFingerprint(*sim.Bed()) : std::string();
-    std::string runId = NewRunId();
-    if (!opt.resume.empty())
+    // A new run's id, or the resumed run's (set from its checkpoint below).
+    std::string runId = resuming ? std::string() : NewRunId();
+    if (resuming)
     {
         CheckpointData cp = ReadCheckpoint(opt.resume);
         Require(cp.sceneText == scene.resolvedText, opt.resume,

@@ -311,12 +311,13 @@ Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std
         // orientations (trapezoidal: second order).
         p.position[c] += dt * p.velocity[c];
         const Quat q0 = p.orientation[c];
-        const Quat q = iso ? RotateIsotropic(q0, L * p.invInertia[c][0], dt)
-                           : BodyRotation(q0, L, p.invInertia[c], p.symmetryAxis[c], dt);
+        const Vec3 wIso = iso ? Vec3(L * p.invInertia[c][0]) : Vec3::Zero(); // constant over the drift
+        const Quat q =
+            iso ? RotateIsotropic(q0, wIso, dt) : BodyRotation(q0, L, p.invInertia[c], p.symmetryAxis[c], dt);
         p.orientation[c] = q;
         // One rotation matrix serves the predicted angular velocity and the sphere positions.
         const Mat3 R = q.toRotationMatrix();
-        const Vec3 wMid = iso ? Vec3(L * p.invInertia[c][0]) : MeanAngularVelocity(p, c, L, q0, R);
+        const Vec3 wMid = iso ? wIso : MeanAngularVelocity(p, c, L, q0, R);
         // Contact velocities predicted to the end of the step with the last accelerations.
         p.contactVelocity[c] = p.velocity[c] + h * a;
         const Vec3 Lk = KickedMomentumR(p, c, L, h, R);

@@ -431,16 +431,23 @@ std::string Status(const std::string& result)
     h5::File f(result, h5::Mode::ReadOnly);
     return h5::GetAttrString(f.Id(), "status");
 }
+
+// A run of the minimal scene (written into dir) into dir/out.
+RunOptions MinimalRun(const std::filesystem::path& dir)
+{
+    RunOptions o;
+    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
+    o.outDir = (dir / "out").string();
+    o.progress = false;
+    return o;
+}
 } // namespace
 
 TEST_CASE("A second run into a folder with a result is refused unless --force, leaving it untouched",
           "[app][output]")
 {
     const auto dir = ScratchDir("run-existing");
-    RunOptions o;
-    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
-    o.outDir = (dir / "out").string();
-    o.progress = false;
+    RunOptions o = MinimalRun(dir);
     const RunOutcome first = RunScene(o);
     REQUIRE(first.exitCode == 0);
     const std::string before = Bytes(first.resultPath);
@@ -456,10 +463,7 @@ TEST_CASE("A folder being written is locked: a second writer is refused, a dead 
           "[app][output]")
 {
     const auto dir = ScratchDir("run-lock");
-    RunOptions o;
-    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
-    o.outDir = (dir / "out").string();
-    o.progress = false;
+    RunOptions o = MinimalRun(dir);
     o.force = true;
     const RunOutcome first = RunScene(o);
     REQUIRE(first.exitCode == 0);
@@ -524,9 +528,8 @@ TEST_CASE("A resume from a folder or from nothing names the --resume argument an
           "[app][checkpoint]")
 {
     const auto dir = ScratchDir("resume-arg");
-    RunOptions o;
-    o.scene = WriteText(dir, "s.yaml", kMinimalScene);
-    o.progress = false;
+    RunOptions o = MinimalRun(dir);
+    o.outDir.clear();
     o.resume = dir.string();
     CHECK_THROWS_WITH(RunScene(o), Catch::Contains("--resume " + dir.string() + ": is a folder") &&
                                        Catch::Contains("checkpoint.h5"));
