@@ -19,6 +19,7 @@ add_executable(grit_tests
   unit/granular/TestNonFinite.cpp
   unit/granular/TestSurfaceMap.cpp
   unit/granular/TestBedFill.cpp
+  unit/granular/TestActiveRegion.cpp
   unit/rigid/TestMeshImport.cpp
   unit/rigid/TestRigidWorld.cpp
   unit/rigid/TestMeshMass.cpp

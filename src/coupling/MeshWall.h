@@ -41,6 +41,12 @@ public:
     Real Motion() const override { return mMotion; }
     void ResetMotion() override { mMotion = 0; }
     void RestoreMotion(Real m) override { mMotion = m; }
+    bool Bounds(Vec3& centre, Real& radius) const override
+    {
+        centre = mX;
+        radius = mRadius;
+        return true;
+    }
     /// Sets the pose exactly as saved (no normalisation, no motion added): restoring a checkpoint.
     void RestorePose(const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w);
     const Vec3& Velocity() const { return mV; }

@@ -285,13 +285,15 @@ Quat FreeRotation(const Quat& q0, const Vec3& L, const Vec3& I, Real dt)
     return BodyRotation(q0, L, I.cwiseInverse(), SymmetryAxis(I), dt);
 }
 
-Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std::vector<Vec3>& reference)
+Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std::vector<Vec3>& reference,
+               const std::uint8_t* frozen)
 {
     const std::size_t n = p.ClumpCount();
     Real worst = 0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
+        if (frozen && frozen[c]) continue;
         if (p.simple[c])
         {
             worst = std::max(worst, BeginStepSphere(p, c, gravity, h, dt, reference));
@@ -327,12 +329,13 @@ Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std
     return worst;
 }
 
-void EndStep(ParticleStore& p, const Vec3& gravity, Real h)
+void EndStep(ParticleStore& p, const Vec3& gravity, Real h, const std::uint8_t* frozen)
 {
     const std::size_t n = p.ClumpCount();
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t c = 0; c < n; ++c)
     {
+        if (frozen && frozen[c]) continue;
         if (p.simple[c])
         {
             // Lone isotropic sphere: the same kick with omega = L / I.

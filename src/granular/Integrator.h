@@ -25,11 +25,13 @@ namespace grit
 
 /// First half of a step for every clump: kick dt/2 with the last forces, drift dt, predict the
 /// contact velocities, and refresh sphere positions and kinematics. Returns the largest squared
-/// sphere displacement from `reference` (m^2). h = dt/2 (s), gravity in m/s^2.
-Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std::vector<Vec3>& reference);
+/// sphere displacement from `reference` (m^2). h = dt/2 (s), gravity in m/s^2. Clumps with
+/// frozen[c] = 1 (ActiveRegion; null: none) are left as they are.
+Real BeginStep(ParticleStore& p, const Vec3& gravity, Real h, Real dt, const std::vector<Vec3>& reference,
+               const std::uint8_t* frozen = nullptr);
 
-/// Second half: kick dt/2 with the new forces and update angular velocities.
-void EndStep(ParticleStore& p, const Vec3& gravity, Real h);
+/// Second half: kick dt/2 with the new forces and update angular velocities (frozen clumps skipped).
+void EndStep(ParticleStore& p, const Vec3& gravity, Real h, const std::uint8_t* frozen = nullptr);
 
 /// Sets contact velocities to the current velocities (before the first force evaluation).
 void ResetContactVelocities(ParticleStore& p);

@@ -35,6 +35,9 @@ public:
     virtual void ResetMotion() {}
     /// Sets what Motion() reports (m): restoring a checkpoint.
     virtual void RestoreMotion(Real) {}
+    /// A body's wall (a wheel's mesh) gives a sphere (centre, radius in m) holding its whole surface,
+    /// which keeps the soil near it awake (ActiveRegion); fixed walls (the bin) give none: false.
+    virtual bool Bounds(Vec3& /*centre*/, Real& /*radius*/) const { return false; }
     MaterialId material = 0;
     /// A removed wall touches nothing (GranularWorld::RemoveWall); it keeps its index.
     bool removed = false;

@@ -157,6 +157,10 @@ void GranularWorld::Prepare()
             AngularVelocity(mParticles, c, mParticles.angularMomentum[c], mParticles.orientation[c]);
     ResetContactVelocities(mParticles);
     mParticles.UpdateSpherePositions();
+    // The caller may have changed any particle: every one starts awake.
+    mActive.Configure(mSettings.activeRegion, mDt);
+    mActive.Resize(mParticles.ClumpCount(), mParticles.SphereCount());
+    mActive.WakeAll();
     Rebuild();
     // The forces of the state as it is: no time has passed, so the tangential springs do not advance.
     mSpringDt = 0;
@@ -337,6 +341,9 @@ void GranularWorld::Rebuild()
     mReference = P.spherePosition;
     mStepsSinceRebuild = 0;
     mForceRebuild = false;
+    // The new lists start with zero results: frozen pairs are evaluated once more (to the same
+    // forces: nothing of them moved) so frozen clumps keep their net forces.
+    mFullEvaluation = true;
     ++mRebuilds;
 }
 
@@ -419,6 +426,7 @@ GranularWorld::Checkpoint GranularWorld::SaveCheckpoint()
     c.rebuilds = mRebuilds;
     c.stepsSinceRebuild = mStepsSinceRebuild;
     c.wallOverflow = mWallOverflow;
+    c.active = mActive.Save();
     return c;
 }
 
@@ -460,6 +468,8 @@ void GranularWorld::RestoreCheckpoint(const Checkpoint& c)
     mRebuilds = c.rebuilds;
     mStepsSinceRebuild = c.stepsSinceRebuild;
     mWallOverflow = c.wallOverflow;
+    mActive.Configure(mSettings.activeRegion, mDt);
+    mActive.Restore(c.active, P);
     BuildIndex();
     SetSpeedBound(); // automatic: from the state resumed
     mDirty = false;
@@ -500,6 +510,7 @@ void GranularWorld::ComputeForces()
     mTimes.walls += Since(t);
     Reduce();
     mTimes.reduce += Since(t);
+    mFullEvaluation = false;
 }
 
 namespace
@@ -564,10 +575,15 @@ template <int kHistory> void GranularWorld::PairForces()
     const Real far = mRange;
     const bool periodic = mSettings.domain.AnyPeriodic();
     const Domain::Image image = mSettings.domain.MakeImage();
+    // Active region: a pair of two frozen spheres is skipped (both still: its force, history and
+    // shares stay as they were); a touching pair of a frozen and a moving sphere wakes the frozen.
+    const std::uint8_t* frozen = mFullEvaluation ? nullptr : mActive.SphereFrozen();
+    const Real wake2 = mActive.Settings().restSpeed * mActive.Settings().restSpeed;
 #pragma omp parallel if (chunks > 1)
     {
         Chunk ch;
         std::uint32_t index[kChunk];
+        std::uint8_t side[kChunk]; // 1: sphere i frozen, 2: j frozen, 0: neither
         Real history[kChunk * kMaxHistory];
         std::uint8_t touching[kChunk];
 #pragma omp for schedule(static)
@@ -590,6 +606,18 @@ template <int kHistory> void GranularWorld::PairForces()
                     // Partner records are scattered: ask for them a few pairs ahead, both cache
                     // lines of the 128-byte record (the second holds v and w).
                     if (k + kPrefetch < n) PrefetchRecord(&K[KeySecond(mPairs.key[k + kPrefetch])]);
+                    std::uint8_t sides = 0;
+                    if (frozen)
+                    {
+                        sides = std::uint8_t(frozen[KeyFirst(mPairs.key[k])] |
+                                             (frozen[KeySecond(mPairs.key[k])] << 1));
+                        if (sides == 3)
+                        {
+                            // Its force stands as it was; i's net force (the wake rule's) includes it.
+                            mSphereSum[KeyFirst(mPairs.key[k])].force += mPairResult[mPairSlot[k]].force;
+                            continue;
+                        }
+                    }
                     const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
                     const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
                     Vec3 d = A.x - B.x;
@@ -632,6 +660,7 @@ template <int kHistory> void GranularWorld::PairForces()
                     // Its j-share is written after the model call, to a scattered place: fetch
                     // that line for writing now, so the store does not wait for it then.
                     PrefetchRecord<1>(&mPairResult[mPairSlot[k]]);
+                    side[m] = sides;
                     index[m++] = std::uint32_t(k);
                 }
                 ContactBatch batch = ch.Batch(m, mSpringDt, mMaterials.AllPairs().data());
@@ -657,6 +686,8 @@ template <int kHistory> void GranularWorld::PairForces()
                     const std::uint32_t i = KeyFirst(mPairs.key[k]);
                     const SphereKinematics& A = K[i];
                     const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
+                    if (side[q] != 0 && ch.vrel[q].squaredNorm() > wake2)
+                        mActive.MarkWake(side[q] == 1 ? A.owner : B.owner);
                     // Torque about each COM: (a - l n) x F on i and (a + l n) x (-F) on j, a the
                     // sphere's offset from its COM (zero for lone spheres).
                     const Vec3 nxf = ch.normal[q].cross(f);
@@ -688,6 +719,7 @@ void GranularWorld::UpdateWallGeometry()
     const std::vector<SphereKinematics>& K = mParticles.sphereKinematics;
     ContactList& C = mWallContacts;
     const std::size_t groups = mWallGroupStart.empty() ? 0 : mWallGroupStart.size() - 1;
+    const std::uint8_t* frozen = mFullEvaluation ? nullptr : mActive.SphereFrozen();
     bool overflow = false;
     // One (sphere, wall) group at a time: ask the wall for its contacts, then give each slot the
     // contact whose direction continues the slot's last one (so history follows a contact sliding
@@ -701,6 +733,7 @@ void GranularWorld::UpdateWallGeometry()
         for (std::size_t g = 0; g < groups; ++g)
         {
             const std::uint32_t k0 = mWallGroupStart[g], k1 = mWallGroupStart[g + 1];
+            if (frozen && frozen[KeyFirst(C.key[k0])]) continue; // still: its contacts stay as they are
             const SphereKinematics& A = K[KeyFirst(C.key[k0])];
             const Wall& wall = *mWalls[KeyWall(C.key[k0])];
             const int n = wall.removed
@@ -756,18 +789,35 @@ void GranularWorld::ComputeWallForces()
     const std::size_t n = mWallContacts.Size();
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const std::size_t nmat = mMaterials.Count();
+    const std::uint8_t* frozen = mFullEvaluation ? nullptr : mActive.SphereFrozen();
+    const std::size_t H = std::size_t(mWallContacts.historySize);
 #pragma omp parallel if (chunks > 1)
     {
         Chunk ch;
+        // A frozen sphere's wall contacts are still: the model call must leave them as they are.
+        bool still[kChunk];
+        Real kept[kChunk * kMaxHistory];
+        std::uint8_t keptTouching[kChunk];
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < chunks; ++c)
         {
             const std::size_t b = c * kChunk, e = std::min(n, b + kChunk);
+            std::size_t stillCount = 0;
             for (std::size_t k = b; k < e; ++k)
             {
                 const std::size_t q = k - b;
                 const SphereKinematics& A = K[KeyFirst(mWallContacts.key[k])];
                 const Wall& wall = *mWalls[KeyWall(mWallContacts.key[k])];
+                still[q] = frozen && frozen[KeyFirst(mWallContacts.key[k])];
+                if (still[q])
+                {
+                    ch.SetFar(q);
+                    const Real* h = mWallContacts.history.data() + k * H;
+                    std::copy(h, h + H, kept + q * H);
+                    keptTouching[q] = mWallContacts.touching[k];
+                    ++stillCount;
+                    continue;
+                }
                 if (!mWallContacts.present[k])
                 {
                     ch.SetFar(q);
@@ -785,13 +835,20 @@ void GranularWorld::ComputeWallForces()
                 ch.ms[q] = P.mass[A.owner];
                 ch.pair[q] = std::uint32_t(A.material * nmat + wall.material);
             }
+            if (stillCount == e - b) continue;
             ContactBatch batch = ch.Batch(e - b, mSpringDt, mMaterials.AllPairs().data());
-            batch.history = mWallContacts.history.data() + b * std::size_t(mWallContacts.historySize);
+            batch.history = mWallContacts.history.data() + b * H;
             batch.touching = mWallContacts.touching.data() + b;
             mModel->Compute(batch);
             for (std::size_t k = b; k < e; ++k)
             {
                 const std::size_t q = k - b;
+                if (still[q])
+                {
+                    std::copy(kept + q * H, kept + (q + 1) * H, mWallContacts.history.data() + k * H);
+                    mWallContacts.touching[k] = keptTouching[q];
+                    continue;
+                }
                 ContactList::Result& r = mWallContacts.result[k];
                 if (!mWallContacts.touching[k])
                 {
@@ -815,6 +872,8 @@ void GranularWorld::Reduce()
     // Each clump sums its own contacts in a fixed order: first its spheres' side-i sums (made in
     // contact order by PairForces), then the contacts where it is side j, then its wall contacts.
     // No atomics: the same bits for any thread count. Non-touching contacts hold zeros.
+    // A frozen clump's force is its net force (the wake rule's); its torque misses the side-i
+    // torques of its pairs with frozen ones (not integrated, it needs none).
 #pragma omp parallel for schedule(static) if (nc >= kParallelMin)
     for (std::size_t c = 0; c < nc; ++c)
     {
@@ -857,7 +916,8 @@ void GranularWorld::Step(std::size_t steps)
     for (std::size_t s = 0; s < steps; ++s)
     {
         auto t = Clock::now();
-        const Real worst = BeginStep(mParticles, mSettings.gravity, h, mDt, mReference);
+        const Real worst =
+            BeginStep(mParticles, mSettings.gravity, h, mDt, mReference, mActive.ClumpFrozen());
         mTimes.integrate += Since(t);
         ++mStepsSinceRebuild;
         if (NeedRebuild(worst))
@@ -865,9 +925,12 @@ void GranularWorld::Step(std::size_t steps)
             Rebuild();
             mTimes.rebuild += Since(t);
         }
+        // Woken here, a clump's pairs with still frozen ones are evaluated in this step's forces.
+        mActive.Wake(mParticles, mWalls, mSettings.domain);
         ComputeForces();
         t = Clock::now();
-        EndStep(mParticles, mSettings.gravity, h);
+        EndStep(mParticles, mSettings.gravity, h, mActive.ClumpFrozen());
+        mActive.Freeze(mParticles, mWalls, mSettings.domain, mSettings.gravity);
         mTimes.integrate += Since(t);
         mTime += mDt;
         ++mStep;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/Types.h"
+#include "granular/ActiveRegion.h"
 #include "granular/ClumpTemplate.h"
 #include "granular/ContactList.h"
 #include "granular/ContactModel.h"
@@ -33,6 +34,8 @@ struct WorldSettings
     /// fastest particle's speed + the free-fall speed over the particles' height)): beyond it the run
     /// has blown up without a NaN (a step too large), and RequireFiniteState fails naming the particle.
     Real maxSpeed = -1;
+    /// Soil at rest far from the bodies frozen (see ActiveRegion.h); off by default.
+    ActiveRegionSettings activeRegion;
 };
 
 /// Owns and steps a DEM system. One step (see Integrator.h): kick dt/2, drift dt, rebuild the
@@ -107,6 +110,8 @@ public:
     };
     const PhaseTimes& Times() const { return mTimes; }
     const ContactList& WallContacts() const { return mWallContacts; }
+    /// Which clumps are frozen, and how many clump-steps the active region has skipped.
+    const ActiveRegion& Activity() const { return mActive; }
 
     /// Everything a step reads that the scene does not give: state, last forces, neighbour lists
     /// with contact histories, rebuild bookkeeping. RestoreCheckpoint(SaveCheckpoint()) on a world
@@ -124,6 +129,7 @@ public:
         bool wallOverflow = false;
         std::vector<std::uint8_t> wallRemoved;
         bool forceRebuild = false;
+        ActiveRegion::State active;
     };
     Checkpoint SaveCheckpoint();
     void RestoreCheckpoint(const Checkpoint& c);
@@ -185,8 +191,10 @@ private:
     std::uint64_t mStep = 0;
     std::size_t mRebuilds = 0, mStepsSinceRebuild = 0;
     bool mDirty = true;
-    bool mForceRebuild = false; // a wall was removed: rebuild the lists at the next step
+    bool mFullEvaluation = false; // the next forces evaluate frozen pairs too (after a rebuild)
+    bool mForceRebuild = false;   // a wall was removed: rebuild the lists at the next step
     PhaseTimes mTimes;
+    ActiveRegion mActive;
 };
 
 } // namespace grit

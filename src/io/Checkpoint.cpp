@@ -165,6 +165,19 @@ void WriteCheckpoint(const std::string& path, const CheckpointData& d)
         h5::SetAttr(g.Id(), "force_rebuild", (long long)(w.forceRebuild ? 1 : 0));
         WriteContacts(g.Id(), "pairs", w.pairs);
         WriteContacts(g.Id(), "walls", w.walls);
+        // The active region's flags (ActiveRegion.h), when it is on; without them every clump resumes
+        // awake.
+        const ActiveRegion::State& a = w.active;
+        h5::SetAttr(g.Id(), "frozen_clump_steps", (long long)a.frozenClumpSteps);
+        h5::SetAttr(g.Id(), "clump_steps", (long long)a.clumpSteps);
+        if (!a.frozen.empty())
+        {
+            h5::Handle ga = h5::Group(g.Id(), "active");
+            const hsize_t n = a.frozen.size();
+            h5::Write(ga.Id(), "frozen", a.frozen.data(), {n});
+            h5::Write(ga.Id(), "wake", a.wake.data(), {n});
+            h5::Write(ga.Id(), "rest_steps", a.restCount.data(), {n});
+        }
         WriteReals(root, "rigid", d.rigid);
         WriteReals(root, "rig", d.rig);
     }
@@ -214,6 +227,24 @@ CheckpointData ReadCheckpoint(const std::string& path)
     w.forceRebuild = h5::GetAttrInt(g.Id(), "force_rebuild") != 0;
     w.pairs = ReadContacts(g.Id(), "pairs", path);
     w.walls = ReadContacts(g.Id(), "walls", path);
+    if (h5::HasAttr(g.Id(), "clump_steps"))
+    {
+        w.active.frozenClumpSteps = std::uint64_t(h5::GetAttrInt(g.Id(), "frozen_clump_steps"));
+        w.active.clumpSteps = std::uint64_t(h5::GetAttrInt(g.Id(), "clump_steps"));
+    }
+    if (h5::Exists(g.Id(), "active"))
+    {
+        h5::Handle ga = h5::OpenGroup(g.Id(), "active");
+        w.active.frozen = h5::ReadU8(ga.Id(), "frozen");
+        w.active.wake = h5::ReadU8(ga.Id(), "wake");
+        w.active.restCount = h5::ReadU32(ga.Id(), "rest_steps");
+        for (const char* name : {"frozen", "wake"})
+            RequireLength(path, std::string("/granular/active/") + name,
+                          name[0] == 'f' ? w.active.frozen.size() : w.active.wake.size(), w.position.size(),
+                          "one per clump, as /granular/position");
+        RequireLength(path, "/granular/active/rest_steps", w.active.restCount.size(), w.position.size(),
+                      "one per clump, as /granular/position");
+    }
     d.rigid = h5::ReadReal(root, "rigid");
     d.rig = h5::ReadReal(root, "rig");
     const std::size_t n = w.position.size();

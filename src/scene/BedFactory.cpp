@@ -193,6 +193,7 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
 
     // 1. One block, periodic along x, with a floor and the two side walls.
     WorldSettings ws = MakeWorldSettings(s);
+    ws.activeRegion.enabled = false; // settling is all motion: nothing may freeze while a bed is built
     ws.domain.periodic[0] = b.blocks > 1;
     ws.domain.lo = b.lo;
     ws.domain.hi = Vec3(b.lo.x() + blockLength, b.hi.y(), b.hi.z());
@@ -246,7 +247,9 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
 
     // 2. Tile it. Positions are wrapped into the block; clumps that would cut the bin's end walls are
     // left out (a thin layer at the two ends), so the tiled bed starts without wall overlaps.
-    GranularWorld bed(MakeWorldSettings(s));
+    WorldSettings tiled = MakeWorldSettings(s);
+    tiled.activeRegion.enabled = false;
+    GranularWorld bed(tiled);
     ConfigureSoil(s, bed);
     for (auto& wall : BinWalls(b, wallMat))
         bed.AddWall(std::move(wall));

@@ -484,6 +484,19 @@ void ReadSolver(const SceneReader& root, Scene& s)
     v.skin = r.Number("skin", Range::NonNegative(), "m", 0.0);
     v.maxInitialOverlap = r.Number("max_initial_overlap", Range::NonNegative(), "", 0.1);
     v.maxSpeed = r.Number("max_speed", Range::NonNegative(), "m/s", -1.0);
+    // On for a wheel rig (its soil far ahead of and behind the wheel is at rest), off otherwise.
+    ActiveRegionSettings& a = v.activeRegion;
+    a.enabled = s.wheel.has_value();
+    if (r.Has("active_region"))
+    {
+        const SceneReader ar = r.Map("active_region");
+        a.enabled = ar.Bool("enabled", true);
+        a.margin = ar.Number("margin", Range::NonNegative(), "m", a.margin);
+        a.restSpeed = ar.Number("rest_speed", Range::Positive(), "m/s", a.restSpeed);
+        a.restForce = ar.Number("rest_force", Range::Positive(), "", a.restForce);
+        a.restTime = ar.Number("rest_time", Range::NonNegative(), "s", a.restTime);
+        ar.Finish();
+    }
     // `axle` (a wheel rig) or a point [x, y, z] in m.
     const SceneNode* origin = r.Node().Find("rigid_origin");
     if (origin && origin->kind == SceneNode::Kind::Scalar)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/Types.h"
+#include "granular/ActiveRegion.h"
 #include "granular/BedFill.h"
 #include "granular/ClumpTemplate.h"
 #include "granular/Material.h"
@@ -134,6 +135,8 @@ struct SolverSpec
     Real skin = 0;                 ///< m, 0: the engine's default
     Real maxInitialOverlap = 0.1;  ///< largest overlap at the start / the smaller radius (0: any)
     Real maxSpeed = -1;            ///< m/s: a faster particle means the run blew up (0: unbounded, < 0: auto)
+    /// `solver.active_region`: soil at rest far from the bodies frozen (on by default for a wheel rig).
+    ActiveRegionSettings activeRegion;
     /// m: the point the rigid (Bullet, single-precision) world measures coordinates from; see
     /// RigidWorld. Near the wheel's axle it resolves the wheel's small vertical motions.
     Vec3 rigidOrigin = Vec3::Zero();

@@ -24,6 +24,7 @@ WorldSettings MakeWorldSettings(const Scene& s)
     w.skin = s.solver.skin;
     w.maxInitialOverlap = s.solver.maxInitialOverlap;
     w.maxSpeed = s.solver.maxSpeed;
+    w.activeRegion = s.solver.activeRegion;
     return w;
 }
 

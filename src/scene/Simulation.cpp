@@ -94,6 +94,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
             " steps; check both values and their units (s)");
 
     mColumns = {"time", "kinetic_energy", "contacts"};
+    if (mScene.solver.activeRegion.enabled) mColumns.push_back("frozen_fraction");
     for (std::size_t i = 0; i < mScene.particles.size(); ++i)
         if (mScene.particles[i].record)
             for (const char* q : {"x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz"})
@@ -382,6 +383,9 @@ void Simulation::Sample(std::vector<Real>& row) const
     row.push_back(mSoil->Time());
     row.push_back(mSoil->KineticEnergy());
     row.push_back(Real(mSoil->TouchingPairCount() + mSoil->TouchingWallCount()));
+    if (mScene.solver.activeRegion.enabled)
+        row.push_back(P.ClumpCount() > 0 ? Real(mSoil->Activity().FrozenCount()) / Real(P.ClumpCount())
+                                         : 0.0);
     for (std::size_t i = 0; i < mScene.particles.size(); ++i)
         if (mScene.particles[i].record)
             for (const Vec3* v : {&P.position[i], &P.velocity[i], &P.angularVelocity[i], &P.force[i]})

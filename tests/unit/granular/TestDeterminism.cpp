@@ -29,10 +29,18 @@ void FillAndPrepare(GranularWorld& w, TemplateId t, MaterialId m, const Vec3& hi
     w.SetTimeStepFraction(0.25);
 }
 
-std::uint64_t SettleHash(int threads, bool periodic, const std::string& material)
+std::uint64_t SettleHash(int threads, bool periodic, const std::string& material, bool active = false)
 {
     SetThreadCount(threads);
     WorldSettings ws;
+    if (active)
+    {
+        // Bounds loose enough that clumps freeze and wake all through the settling.
+        ws.activeRegion.enabled = true;
+        ws.activeRegion.restSpeed = 0.3;
+        ws.activeRegion.restForce = 0.5; // a clump in free fall (a = g) stays awake
+        ws.activeRegion.restTime = 0;
+    }
     if (periodic)
     {
         ws.domain.periodic[0] = true;
@@ -51,7 +59,8 @@ std::uint64_t SettleHash(int threads, bool periodic, const std::string& material
     // Long enough for the lowest lattice rows to land and pile up: the hash covers hundreds of contacts.
     w.Step(2000);
     REQUIRE(w.TouchingPairCount() + w.TouchingWallCount() > 300);
-    return w.StateHash();
+    if (active) REQUIRE(w.Activity().FrozenClumpSteps() > 20000);
+    return w.StateHash() ^ (active ? w.Activity().FrozenClumpSteps() : 0);
 }
 } // namespace
 
@@ -66,6 +75,16 @@ TEST_CASE("Settling bed of 2000+ clumps: same state hash at 1, 2 and 3 threads",
         CHECK(SettleHash(2, periodic, material) == h1);
         CHECK(SettleHash(3, periodic, material) == h1);
     }
+    SetThreadCount(saved);
+}
+
+TEST_CASE("A settling bed with clumps freezing and waking (active region): same state hash at 1 and 2 "
+          "threads",
+          "[determinism][active]")
+{
+    const int saved = GetThreadCount();
+    const std::uint64_t h1 = SettleHash(1, false, "1311", true);
+    CHECK(SettleHash(2, false, "1311", true) == h1);
     SetThreadCount(saved);
 }
 

@@ -71,6 +71,15 @@ TEST_CASE("Scene errors name file, line, column, key path and the expected form"
         Names(ErrorOf(Variant("end_time: 0.02", "end_time: soon")), "18:13", "solver.end_time",
               "expected a number > 0 (s), got 'soon'");
     }
+    SECTION("active region: a key misspelt, a value out of range")
+    {
+        Names(ErrorOf(Variant("  end_time: 0.02", "  end_time: 0.02\n  active_region: {margn: 0.1}")),
+              "19:19", "solver.active_region.margn", "unknown key");
+        Names(ErrorOf(Variant("  end_time: 0.02", "  end_time: 0.02\n  active_region: {rest_speed: 0}")),
+              "19:31", "solver.active_region.rest_speed", "number > 0 (m/s)");
+        Names(ErrorOf(Variant("  end_time: 0.02", "  end_time: 0.02\n  active_region: {enabled: maybe}")),
+              "19:28", "solver.active_region.enabled", "maybe");
+    }
     SECTION("a list where a map belongs")
     {
         Names(ErrorOf(Variant("solver:\n", "solver: [1, 2]\nnothing:\n")), "16:9", "solver",
