@@ -13,7 +13,7 @@ namespace
 // The per-clump helpers below are [[gnu::always_inline]]: GCC kept BodyRotation and KickedMomentumR
 // as calls, which passed the rotation matrix and momenta through memory and serialised clump after
 // clump; inlined, the integration phase of the reduced rig runs 18 % faster with the same bits
-// (docs/performance.md, eleventh session). -ffp-contract=off keeps inlining from changing results.
+// (docs/performance.md, "What was changed"). -ffp-contract=off keeps inlining from changing results.
 
 // Series coefficients as products: a division by a constant is not turned into a multiplication
 // by the compiler (it is not exact), and it costs as much as a square root.
