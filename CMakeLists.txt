@@ -11,6 +11,7 @@ endif()
 
 option(GRIT_BUILD_TESTS "Build the Catch2 unit tests" ON)
 option(GRIT_BUILD_BENCH "Build the benchmarks" ON)
+option(GRIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (tools/sanitize)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -19,6 +20,11 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
+endif()
+if(GRIT_SANITIZE)
+  # Every undefined-behaviour finding stops the program, so a test cannot pass over one.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(src/core)

@@ -17,6 +17,9 @@ add_executable(grit_tests
   unit/granular/TestPluginLoading.cpp
   unit/granular/TestWallRemoval.cpp
   unit/granular/TestNonFinite.cpp
+  unit/granular/TestHealthWatch.cpp
+  unit/core/TestNumberText.cpp
+  unit/app/TestRunChecks.cpp
   unit/granular/TestSurfaceMap.cpp
   unit/granular/TestBedFill.cpp
   unit/granular/TestActiveRegion.cpp
@@ -79,6 +82,9 @@ add_test(NAME io.sigterm_checkpoint_resume
 add_test(NAME io.concurrent_writers_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/concurrent_run.sh $<TARGET_FILE:grit> ${CMAKE_CURRENT_SOURCE_DIR}/scenes
           ${CMAKE_CURRENT_BINARY_DIR}/concurrent-test)
+add_test(NAME io.disk_full_keeps_result
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/disk_full.sh $<TARGET_FILE:grit> ${CMAKE_CURRENT_SOURCE_DIR}/scenes
+          ${CMAKE_CURRENT_BINARY_DIR}/disk-full-test)
 add_test(NAME io.signal_stops_bed_build
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/signal_bed.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/signal-bed-test)
@@ -110,6 +116,13 @@ add_test(NAME tools.fuzz_checkpoint
 add_test(NAME tools.fuzz_bed
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fuzz_h5 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_rig.yaml
           --grit $<TARGET_FILE:grit> --bed --sample 10)
+# Single flipped bits: refused by their checksums, or landing where nothing is read.
+add_test(NAME tools.fuzz_checkpoint_flips
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fuzz_h5 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_rig.yaml
+          --grit $<TARGET_FILE:grit> --flips 8 --seed 3)
+add_test(NAME tools.fuzz_bed_flips
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fuzz_h5 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_rig.yaml
+          --grit $<TARGET_FILE:grit> --bed --flips 8 --seed 3)
 add_test(NAME tools.sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_test.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/sweep-test)

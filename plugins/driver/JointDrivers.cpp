@@ -1,6 +1,7 @@
 #include "driver/JointDrivers.h"
 
 #include "core/Error.h"
+#include "core/NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,18 +29,12 @@ std::vector<Real> List(const PluginSettings& s, const char* key, const char* plu
     std::string item;
     while (std::getline(in, item, ','))
     {
-        std::size_t used = 0;
+        // Items may be spaced ("1, 2"): the grammar reads the number between the spaces.
+        const std::size_t first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
         Real v = 0;
-        try
-        {
-            v = std::stod(item, &used);
-        }
-        catch (const std::exception&)
-        {
-            used = 0;
-        }
-        Require(used > 0 && std::isfinite(v), "joint driver ", plugin, ": '", key,
-                "' must be a list of numbers, got '", text, "'");
+        const bool ok = first != std::string::npos &&
+                        ParseNumberText(item.substr(first, last - first + 1), v) && std::isfinite(v);
+        Require(ok, "joint driver ", plugin, ": '", key, "' must be a list of numbers, got '", text, "'");
         out.push_back(v);
     }
     return out;

@@ -162,6 +162,11 @@ RunOutcome RunScene(const RunOptions& opt)
         {
             Fail("checkpoint '", opt.resume, "': ", e.what());
         }
+        catch (const NumericalFailure& e)
+        {
+            // A state beyond the run's own bounds is not one the run wrote: the file was altered.
+            Fail("checkpoint '", opt.resume, "' holds a state this run cannot have reached: ", e.what());
+        }
         // The rows come from the folder's result, which must be the checkpoint's run (a folder
         // written again since, or another run's copy, would mix two runs' rows).
         Require(std::filesystem::exists(out.resultPath), opt.resume, ": its run's result, ", out.resultPath,
@@ -208,6 +213,7 @@ RunOutcome RunScene(const RunOptions& opt)
             info.bedSlopeX = b->slopeX;
             info.bedSlopeY = b->slopeY;
         }
+        RequireKnownQuantities(scene, sim.Columns());
         result = std::make_unique<ResultFile>(out.resultPath, sim.Columns(), info);
         sim.Sample(row);
         result->Add(row);
@@ -291,6 +297,61 @@ RunOutcome RunScene(const RunOptions& opt)
             }
         }
         sim.RequireFiniteState();
+        progress.Done();
+        if (sim.StepCount() % every != 0)
+        {
+            sim.Sample(row);
+            result->Add(row);
+            out.table.rows.push_back(row);
+        }
+        result->Snapshot(sim.StepCount(), sim.Time(), sim.Soil().Particles(), Placed(sim));
+        std::string window;
+        const TrackSurface* track = sim.Track() ? &*sim.Track() : nullptr;
+        const std::vector<SummaryEntry> summary = Summarize(scene, out.table, window, track);
+        std::vector<std::pair<std::string, Real>> trackAttributes;
+        if (track)
+            trackAttributes = {
+                {"track_offset_m", track->Offset()},        {"track_strip_height_m", track->stripHeight},
+                {"track_bin_height_m", track->binHeight},   {"track_strip_x_lo_m", track->stripLo.x()},
+                {"track_strip_x_hi_m", track->stripHi.x()}, {"track_strip_y_lo_m", track->stripLo.y()},
+                {"track_strip_y_hi_m", track->stripHi.y()}};
+        result->Summary(window, summary, trackAttributes);
+        // A window the run never reached leaves every mean NaN: a failed run, not a result.
+        bool sampled = summary.empty();
+        for (const auto& e : summary)
+            sampled = sampled || e.samples > 0;
+        if (!sampled)
+            throw std::runtime_error("the summary window (" + window +
+                                     ", output.summary) held no record: the run never reached it, so "
+                                     "its means are NaN");
+        out.expectations = Evaluate(scene, out.table);
+        bool pass = true;
+        for (const auto& e : out.expectations)
+            pass = pass && e.pass;
+        out.exitCode = pass ? 0 : 1;
+        out.wallSeconds = runWall();
+        out.processWallSeconds = out.wallSeconds - priorWall;
+        out.steps = sim.StepCount();
+        out.stateHash = sim.Soil().StateHash();
+        result->SetAttribute("wall_time_s", out.wallSeconds);
+        result->SetAttribute("wall_time_last_process_s", out.processWallSeconds);
+        if (!priorWallKnown)
+            result->SetAttribute(
+                "wall_time_note",
+                std::string("wall_time_s counts from the resume only: the checkpoint it resumed from "
+                            "was written before grit carried the wall time across resumes"));
+        // Where the soil's time went in this process (a resumed run counts from its resume), and how
+        // often the neighbour lists were rebuilt over the whole run: the first things to read when a
+        // scene runs slower than the benchmarks suggest.
+        const GranularWorld::PhaseTimes& phases = sim.Soil().Times();
+        result->SetAttribute("neighbour_rebuilds", Real(sim.Soil().RebuildCount()));
+        result->SetAttribute("phase_integrate_s", phases.integrate);
+        result->SetAttribute("phase_rebuild_s", phases.rebuild);
+        result->SetAttribute("phase_pairs_s", phases.pairs);
+        result->SetAttribute("phase_walls_s", phases.walls);
+        result->SetAttribute("phase_reduce_s", phases.reduce);
+        result->SetAttribute("status", std::string("finished"));
+        result->Flush();
     }
     catch (const std::exception& e)
     {
@@ -299,65 +360,28 @@ RunOutcome RunScene(const RunOptions& opt)
                                       ? "; the last checkpoint, " + out.checkpointPath + ", holds step " +
                                             std::to_string(checkpointStep)
                                       : std::string("; no checkpoint was written");
-        result->SetAttribute("status", std::string("failed: ") + e.what());
-        result->Flush();
-        const std::string kept = "; the result file " + result->Path() + " keeps its " +
-                                 std::to_string(result->Records()) + " records" + where;
+        // The rows still buffered are written if the disk allows; a write that failed part way
+        // leaves the file as its last flush did (ResultFile::Writable).
+        try
+        {
+            if (result->Writable()) result->Flush();
+        }
+        catch (const WriteFailure&)
+        {
+        }
+        const bool marked = result->SetFinalStatus(std::string("failed: ") + e.what());
+        const std::string kept = "; the result file " + result->Path() + " keeps its first " +
+                                 std::to_string(result->FlushedRecords()) + " records" +
+                                 (marked ? "" : " (its status still says 'running')") + where;
         // Whatever failed part way, the message names the scene (the engine and the plugins do not
         // know it), unless it already does.
         const std::string what = e.what();
         const std::string message = (what.rfind(scene.file, 0) == 0 ? what : scene.file + ": " + what) + kept;
         if (dynamic_cast<const NumericalFailure*>(&e)) throw NumericalFailure(message);
+        if (dynamic_cast<const WriteFailure*>(&e)) throw WriteFailure(message);
         if (dynamic_cast<const GritError*>(&e)) throw GritError(message);
         throw std::runtime_error(message);
     }
-    progress.Done();
-    if (sim.StepCount() % every != 0)
-    {
-        sim.Sample(row);
-        result->Add(row);
-        out.table.rows.push_back(row);
-    }
-    result->Snapshot(sim.StepCount(), sim.Time(), sim.Soil().Particles(), Placed(sim));
-    std::string window;
-    const TrackSurface* track = sim.Track() ? &*sim.Track() : nullptr;
-    const std::vector<SummaryEntry> summary = Summarize(scene, out.table, window, track);
-    std::vector<std::pair<std::string, Real>> trackAttributes;
-    if (track)
-        trackAttributes = {
-            {"track_offset_m", track->Offset()},        {"track_strip_height_m", track->stripHeight},
-            {"track_bin_height_m", track->binHeight},   {"track_strip_x_lo_m", track->stripLo.x()},
-            {"track_strip_x_hi_m", track->stripHi.x()}, {"track_strip_y_lo_m", track->stripLo.y()},
-            {"track_strip_y_hi_m", track->stripHi.y()}};
-    result->Summary(window, summary, trackAttributes);
-    out.expectations = Evaluate(scene, out.table);
-    bool pass = true;
-    for (const auto& e : out.expectations)
-        pass = pass && e.pass;
-    out.exitCode = pass ? 0 : 1;
-    out.wallSeconds = runWall();
-    out.processWallSeconds = out.wallSeconds - priorWall;
-    out.steps = sim.StepCount();
-    out.stateHash = sim.Soil().StateHash();
-    result->SetAttribute("wall_time_s", out.wallSeconds);
-    result->SetAttribute("wall_time_last_process_s", out.processWallSeconds);
-    if (!priorWallKnown)
-        result->SetAttribute(
-            "wall_time_note",
-            std::string("wall_time_s counts from the resume only: the checkpoint it resumed from "
-                        "was written before grit carried the wall time across resumes"));
-    // Where the soil's time went in this process (a resumed run counts from its resume), and how
-    // often the neighbour lists were rebuilt over the whole run: the first things to read when a
-    // scene runs slower than the benchmarks suggest.
-    const GranularWorld::PhaseTimes& phases = sim.Soil().Times();
-    result->SetAttribute("neighbour_rebuilds", Real(sim.Soil().RebuildCount()));
-    result->SetAttribute("phase_integrate_s", phases.integrate);
-    result->SetAttribute("phase_rebuild_s", phases.rebuild);
-    result->SetAttribute("phase_pairs_s", phases.pairs);
-    result->SetAttribute("phase_walls_s", phases.walls);
-    result->SetAttribute("phase_reduce_s", phases.reduce);
-    result->SetAttribute("status", std::string("finished"));
-    result->Flush();
     return out;
 }
 

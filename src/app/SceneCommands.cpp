@@ -307,7 +307,12 @@ int InfoMain(int argc, char** argv)
                        Require(std::filesystem::is_regular_file(path), "'", path, "' does not exist");
                        h5::File f(path, h5::Mode::ReadOnly);
                        const hid_t root = f.Id();
-                       std::printf("%s\nattributes:\n", path.c_str());
+                       // A result (it has a run status) always holds these groups: one without them
+                       // is damaged or cut short, and says so rather than listing less.
+                       if (h5::HasAttr(root, "status") && h5::HasAttr(root, "run_id"))
+                           for (const char* group : {"timeseries", "snapshots"})
+                               Require(h5::Exists(root, group), "result '", path, "' has no /", group,
+                                       " group: the file is damaged or was cut short");
                        hsize_t idx = 0;
                        H5Aiterate2(root, H5_INDEX_NAME, H5_ITER_INC, &idx, PrintAttr, nullptr);
                        if (h5::Exists(root, "bed"))

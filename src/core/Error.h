@@ -24,12 +24,28 @@ public:
     explicit NumericalFailure(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// A file grit could not write (disk full, a file-size limit, an I/O error): the run failed (exit
+/// code 4), not its input; what was flushed before stays readable (docs/scenes.md, "Output").
+class WriteFailure : public std::runtime_error
+{
+public:
+    explicit WriteFailure(const std::string& message) : std::runtime_error(message) {}
+};
+
 /// Builds a message from stream-able parts and throws a GritError.
 template <typename... Parts> [[noreturn]] void Fail(const Parts&... parts)
 {
     std::ostringstream s;
     (s << ... << parts);
     throw GritError(s.str());
+}
+
+/// Builds a message from stream-able parts and throws a WriteFailure.
+template <typename... Parts> [[noreturn]] void FailWrite(const Parts&... parts)
+{
+    std::ostringstream s;
+    (s << ... << parts);
+    throw WriteFailure(s.str());
 }
 
 /// Throws a GritError built from `parts` unless `condition` holds.

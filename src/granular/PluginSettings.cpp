@@ -1,6 +1,7 @@
 #include "granular/PluginSettings.h"
 
 #include "core/Error.h"
+#include "core/NumberText.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -32,10 +33,11 @@ Real PluginSettings::GetReal(const std::string& key, Real fallback) const
     mRead.insert(key);
     auto it = mValues.find(key);
     if (it == mValues.end()) return fallback;
-    char* end = nullptr;
-    const Real v = std::strtod(it->second.c_str(), &end);
-    Require(end && *end == '\0' && !it->second.empty() && std::isfinite(v), mContext, ": key '", key,
-            "' must be a finite number, got '", it->second, "'");
+    Real v = 0;
+    std::string why;
+    Require(ParseNumberText(it->second, v, &why) && std::isfinite(v), mContext, ": key '", key,
+            "' must be a finite number, got '", it->second, "'",
+            why.empty() || why == "not a number" ? "" : "; " + why);
     return v;
 }
 

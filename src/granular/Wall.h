@@ -38,6 +38,9 @@ public:
     /// A body's wall (a wheel's mesh) gives a sphere (centre, radius in m) holding its whole surface,
     /// which keeps the soil near it awake (ActiveRegion); fixed walls (the bin) give none: false.
     virtual bool Bounds(Vec3& /*centre*/, Real& /*radius*/) const { return false; }
+    /// Whether the wall can do work on the particles (it or its surface moves): while one can, the
+    /// energy watch (WorldSettings::maxEnergyGain) is off. Unknown walls say yes.
+    virtual bool DoesWork() const { return true; }
     MaterialId material = 0;
     /// A removed wall touches nothing (GranularWorld::RemoveWall); it keeps its index.
     bool removed = false;
@@ -53,6 +56,7 @@ public:
     int Query(const Vec3& c, Real r, Real margin, WallContactGeometry* out, int capacity) const override;
     const Vec3& Point() const { return mPoint; }
     const Vec3& Normal() const { return mNormal; }
+    bool DoesWork() const override { return mVelocity.squaredNorm() > 0; }
 
 private:
     Vec3 mPoint, mNormal, mVelocity;

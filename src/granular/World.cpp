@@ -147,10 +147,22 @@ void GranularWorld::SetupRange()
         }
     }
     mSkin = mSettings.skin > 0 ? mSettings.skin : (rmin < 1e300 ? 0.25 * rmin : 0.0);
+    // A skin far beyond the spheres' size lists pairs out to that distance at every rebuild: the
+    // lists' memory and build time grow with its cube (a skin of 1e6 m took 687 MB for ten steps).
+    if (mSettings.skin > 4 * rmax && rmax > 0 && !mSkinWarned)
+    {
+        mSkinWarned = true;
+        Log(LogLevel::Warning, "solver.skin = ", mSettings.skin, " m is ", mSettings.skin / rmax,
+            " x the largest sphere radius (", rmax,
+            " m): every neighbour rebuild lists the pairs within it, so memory and time grow with its cube; "
+            "0.25-0.5 x the smallest radius is usual");
+    }
 }
 
 void GranularWorld::Prepare()
 {
+    // What the caller changed is no state the watches' references hold: they are set again below.
+    mWatching = false;
     SetupRange();
     for (std::size_t c = 0; c < mParticles.ClumpCount(); ++c)
         mParticles.angularVelocity[c] =
@@ -170,19 +182,22 @@ void GranularWorld::Prepare()
         RequireModestOverlaps();
         SetSpeedBound();
     }
+    else // particles added or changed part way (a bed built in layers): energy from here on
+        SetEnergyReference();
     mDirty = false;
 }
 
 void GranularWorld::SetSpeedBound()
 {
+    SetEnergyReference();
     mMaxSpeed = mSettings.maxSpeed;
     if (mMaxSpeed >= 0) return;
     // Nothing in a granular scene outruns its fastest particle and free fall over its height by a
     // factor of ten; a step too large for the contacts does, without ever making a NaN.
     const ParticleStore& P = mParticles;
-    Real v = 0, lo = 1e300, hi = -1e300;
     const Vec3 g = mSettings.gravity;
     const Vec3 down = g.norm() > 0 ? Vec3(g.normalized()) : Vec3::Zero();
+    Real v = 0, lo = 1e300, hi = -1e300;
     for (std::size_t c = 0; c < P.ClumpCount(); ++c)
     {
         v = std::max(v, P.velocity[c].norm());
@@ -191,6 +206,152 @@ void GranularWorld::SetSpeedBound()
     }
     const Real fall = hi > lo ? std::sqrt(2.0 * g.norm() * (hi - lo)) : 0.0;
     mMaxSpeed = 10.0 + 10.0 * (v + fall);
+}
+
+void GranularWorld::SetEnergyReference()
+{
+    const ParticleStore& P = mParticles;
+    const Vec3 g = mSettings.gravity;
+    const Vec3 down = g.norm() > 0 ? Vec3(g.normalized()) : Vec3::Zero();
+    Real hi = -1e300;
+    for (std::size_t c = 0; c < P.ClumpCount(); ++c)
+        hi = std::max(hi, P.position[c].dot(down));
+    // The energy the start state has to give: its kinetic energy, its weight over its height above
+    // the lowest particle, and the elastic energy of its contacts (at most F delta / 2 each).
+    Real scale = 0;
+    for (std::size_t c = 0; c < P.ClumpCount(); ++c)
+        scale += 0.5 * P.mass[c] * P.velocity[c].squaredNorm() +
+                 0.5 * P.angularVelocity[c].dot(P.angularMomentum[c]) +
+                 P.mass[c] * g.norm() * (hi - P.position[c].dot(down));
+    const std::vector<SphereKinematics>& K = P.sphereKinematics;
+    const Domain::Image image = mSettings.domain.MakeImage();
+    for (std::size_t k = 0; k < mPairs.Size(); ++k)
+    {
+        const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
+        const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
+        const Vec3 d = mSettings.domain.AnyPeriodic() ? Vec3(image(A.x - B.x)) : Vec3(A.x - B.x);
+        const Real delta = A.r + B.r - d.norm();
+        if (delta > 0 && k < mPairSlot.size()) scale += 0.5 * mPairResult[mPairSlot[k]].force.norm() * delta;
+    }
+    for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
+        if (mWallContacts.present[k] && mWallContacts.geometry[k].overlap > 0)
+            scale += 0.5 * mWallContacts.result[k].force.norm() * mWallContacts.geometry[k].overlap;
+    mEnergyStart = MechanicalEnergy();
+    mEnergyScale = scale;
+    mWatching = true;
+}
+
+Real GranularWorld::MechanicalEnergy() const
+{
+    const ParticleStore& P = mParticles;
+    Real e = 0;
+    for (std::size_t c = 0; c < P.ClumpCount(); ++c)
+        e += 0.5 * P.mass[c] * P.velocity[c].squaredNorm() +
+             0.5 * P.angularVelocity[c].dot(P.angularMomentum[c]) -
+             P.mass[c] * mSettings.gravity.dot(P.position[c]);
+    return e;
+}
+
+bool GranularWorld::WorkDone() const
+{
+    // Gravity along a periodic axis is an endless slope: its work has no bound to compare with.
+    for (int k = 0; k < 3; ++k)
+        if (mSettings.domain.periodic[k] && mSettings.gravity[k] != 0) return true;
+    for (const auto& w : mWalls)
+        if (!w->removed && w->DoesWork()) return true;
+    for (const Vec3& f : mParticles.externalForce)
+        if (f.squaredNorm() > 0) return true;
+    return false;
+}
+
+namespace
+{
+std::string When(bool midStep, std::uint64_t step, Real time)
+{
+    std::ostringstream s;
+    s << (midStep ? "during step " : "by the end of step ") << (midStep ? step + 1 : step)
+      << (midStep ? " (from t = " : " (t = ") << time << " s)";
+    return s.str();
+}
+} // namespace
+
+void GranularWorld::RequireBoundedOverlaps(bool midStep) const
+{
+    const Real f = mSettings.maxOverlap;
+    if (!(f > 0)) return;
+    const ParticleStore& P = mParticles;
+    const std::vector<SphereKinematics>& K = P.sphereKinematics;
+    const Domain::Image image = mSettings.domain.MakeImage();
+    const bool periodic = mSettings.domain.AnyPeriodic();
+    Real worst = 0, depth = 0, radius = 0;
+    std::string what;
+    for (std::size_t k = 0; k < mPairs.Size(); ++k)
+    {
+        const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
+        const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
+        const Vec3 d = periodic ? Vec3(image(A.x - B.x)) : Vec3(A.x - B.x);
+        const Real r = std::min(A.r, B.r), delta = A.r + B.r - d.norm();
+        if (delta > f * r && delta / r > worst)
+        {
+            worst = delta / r;
+            depth = delta;
+            radius = r;
+            what = "particle " + std::to_string(P.id[A.owner]) + " and particle " +
+                   std::to_string(P.id[B.owner]);
+        }
+    }
+    for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
+    {
+        if (!mWallContacts.present[k]) continue;
+        const std::size_t wall = KeyWall(mWallContacts.key[k]);
+        if (!dynamic_cast<const PlaneWall*>(mWalls[wall].get())) continue;
+        const SphereKinematics& A = K[KeyFirst(mWallContacts.key[k])];
+        const Real delta = mWallContacts.geometry[k].overlap;
+        if (delta > f * A.r && delta / A.r > worst)
+        {
+            worst = delta / A.r;
+            depth = delta;
+            radius = A.r;
+            what = "particle " + std::to_string(P.id[A.owner]) + " and wall " + std::to_string(wall);
+        }
+    }
+    if (worst == 0) return;
+    std::ostringstream s;
+    s << "contacts failed " << When(midStep, mStep, mTime) << ": " << what << " overlap by " << depth
+      << " m, " << worst << " of the smaller radius " << radius << " m, beyond solver.max_overlap = " << f
+      << ". The time step is " << mDt << " s";
+    const Real rayleigh = RayleighTimeStep();
+    if (rayleigh > 0 && std::isfinite(rayleigh)) s << " (" << mDt / rayleigh << " x the Rayleigh step)";
+    s << "; a step too large for the contacts, or a load far beyond what the particles' stiffness carries, "
+         "does this";
+    throw NumericalFailure(s.str());
+}
+
+void GranularWorld::RequireNoEnergyGain(bool midStep) const
+{
+    const Real gain = mSettings.maxEnergyGain;
+    if (!(gain > 0) || WorkDone()) return;
+    const Real e = MechanicalEnergy();
+    // Round-off: the energy is a sum of terms (kinetic, and gravitational from an arbitrary
+    // origin) far larger than what a world at rest has to give; 1e-9 of their size is allowed on top.
+    const ParticleStore& P = mParticles;
+    Real size = 0;
+    for (std::size_t c = 0; c < P.ClumpCount(); ++c)
+        size += 0.5 * P.mass[c] * P.velocity[c].squaredNorm() +
+                P.mass[c] * std::abs(mSettings.gravity.dot(P.position[c]));
+    const Real allowed = gain * mEnergyScale + 1e-9 * size;
+    // Energies beyond double range (a scene far out of range) leave the finite-state check to it.
+    if (!std::isfinite(allowed) || !std::isfinite(e - mEnergyStart) || e - mEnergyStart <= allowed) return;
+    std::ostringstream s;
+    s << "the energy grew " << When(midStep, mStep, mTime) << " with nothing doing work on the particles: "
+      << "kinetic + gravitational energy " << e << " J against " << mEnergyStart
+      << " J at the start, a rise of " << (e - mEnergyStart) / mEnergyScale
+      << " x the energy the start state had to give (" << mEnergyScale
+      << " J; solver.max_energy_gain = " << gain << "). The time step is " << mDt << " s";
+    const Real rayleigh = RayleighTimeStep();
+    if (rayleigh > 0 && std::isfinite(rayleigh)) s << " (" << mDt / rayleigh << " x the Rayleigh step)";
+    s << "; a step too large for the stiffest contact makes energy like this";
+    throw NumericalFailure(s.str());
 }
 
 void GranularWorld::RequireModestOverlaps() const
@@ -265,7 +426,15 @@ void GranularWorld::RequireFiniteState(bool midStep) const
                 fast = true;
             }
     }
-    if (c == P.ClumpCount()) return;
+    if (c == P.ClumpCount())
+    {
+        // Before the first step's references are set (its first rebuild) only finiteness is checked;
+        // the start's overlaps have their own check (RequireModestOverlaps, an input error).
+        if (!mWatching) return;
+        RequireBoundedOverlaps(midStep);
+        RequireNoEnergyGain(midStep);
+        return;
+    }
     auto v = [](const Vec3& a)
     {
         std::ostringstream s;
@@ -427,6 +596,9 @@ GranularWorld::Checkpoint GranularWorld::SaveCheckpoint()
     c.stepsSinceRebuild = mStepsSinceRebuild;
     c.wallOverflow = mWallOverflow;
     c.active = mActive.Save();
+    c.maxSpeed = mMaxSpeed;
+    c.energyStart = mEnergyStart;
+    c.energyScale = mEnergyScale;
     return c;
 }
 
@@ -471,8 +643,19 @@ void GranularWorld::RestoreCheckpoint(const Checkpoint& c)
     mActive.Configure(mSettings.activeRegion, mDt);
     mActive.Restore(c.active, P);
     BuildIndex();
-    SetSpeedBound(); // automatic: from the state resumed
+    // The watches go on from the run's own references; a checkpoint without them sets them from
+    // the state resumed.
+    SetSpeedBound();
+    if (c.maxSpeed >= 0)
+    {
+        if (mSettings.maxSpeed < 0) mMaxSpeed = c.maxSpeed;
+        mEnergyStart = c.energyStart;
+        mEnergyScale = c.energyScale;
+    }
     mDirty = false;
+    // A resumed state is held to the run's own bounds: finite, no particle beyond the speed bound,
+    // no overlap beyond solver.max_overlap, no energy the run could not have had.
+    RequireFiniteState();
 }
 
 bool GranularWorld::NeedRebuild(Real worstDisplacement2) const

@@ -34,6 +34,19 @@ struct WorldSettings
     /// fastest particle's speed + the free-fall speed over the particles' height)): beyond it the run
     /// has blown up without a NaN (a step too large), and RequireFiniteState fails naming the particle.
     Real maxSpeed = -1;
+    /// Deepest overlap allowed during the run, as a fraction of the smaller radius of a particle
+    /// pair (of the sphere's against a plane wall); 0: not checked. Soft-sphere contacts in a
+    /// resolved run overlap by a few per cent (grains wedged by a wheel in a loose test bed reach
+    /// half a radius); a whole radius means the contacts have failed (a step too large, a body
+    /// forced through the soil), and RequireFiniteState fails naming the pair.
+    /// A body's mesh is not watched: a wheel may start in grains standing above the bed.
+    Real maxOverlap = 1.0;
+    /// Largest rise of the mechanical energy (kinetic + gravitational, J) allowed in a world where
+    /// nothing does work on the particles (no moving wall or body, no external force), as a multiple
+    /// of the energy its start state has to give (its kinetic energy plus its weight over its height
+    /// above the lowest particle); 0: not checked. A closed system only loses energy; a step too
+    /// large for the contacts makes it (docs/scenes.md, "solver").
+    Real maxEnergyGain = 1.0;
     /// Soil at rest far from the bodies frozen (see ActiveRegion.h); off by default.
     ActiveRegionSettings activeRegion;
 };
@@ -130,6 +143,9 @@ public:
         std::vector<std::uint8_t> wallRemoved;
         bool forceRebuild = false;
         ActiveRegion::State active;
+        /// The health watches' references (m/s, J, J): the speed bound, the energy at step 0 and
+        /// the energy scale the gain is measured in. maxSpeed < 0: not recorded (set from the state).
+        Real maxSpeed = -1, energyStart = 0, energyScale = 0;
     };
     Checkpoint SaveCheckpoint();
     void RestoreCheckpoint(const Checkpoint& c);
@@ -143,8 +159,20 @@ private:
     void ComputeForces();
     /// At step 0, throws a GritError naming the first contact deeper than maxInitialOverlap.
     void RequireModestOverlaps() const;
-    /// Sets mMaxSpeed from the settings, or for an automatic bound from the present state.
+    /// Sets mMaxSpeed from the settings, or for an automatic bound from the present state; and the
+    /// energy watch's reference (mEnergyStart, mEnergyScale) from the present state.
     void SetSpeedBound();
+    /// Sets the energy watch's reference (mEnergyStart, mEnergyScale) from the present state.
+    void SetEnergyReference();
+    /// Kinetic (translational and rotational) plus gravitational energy of the particles, J.
+    Real MechanicalEnergy() const;
+    /// True while something may do work on the particles: a wall that moves or moves its surface
+    /// (Wall::DoesWork), an external force, or gravity along a periodic axis.
+    bool WorkDone() const;
+    /// Throws a NumericalFailure naming the deepest pair (or plane contact) beyond maxOverlap.
+    void RequireBoundedOverlaps(bool midStep) const;
+    /// Throws a NumericalFailure when the energy has risen beyond maxEnergyGain.
+    void RequireNoEnergyGain(bool midStep) const;
     void ComputePairForces();
     template <int kHistory> void PairForces();
     void ComputeWallForces();
@@ -186,8 +214,11 @@ private:
     std::vector<Vec3> mReference;               // sphere positions at the last rebuild
     Real mDt = 0, mTime = 0, mSkin = 0, mRange = 0;
     Real mSpringDt = 0;
-    Real mMaxSpeed = 0; ///< m/s, the bound RequireFiniteState applies (0: none), fixed at step 0 ///< time
-                        ///< the tangential springs advance over in ComputeForces, s: mDt, 0 in Prepare
+    Real mMaxSpeed = 0; ///< m/s, the bound RequireFiniteState applies (0: none), fixed at step 0
+    Real mEnergyStart = 0, mEnergyScale = 0; ///< J: the energy watch's reference, fixed at step 0
+    bool mWatching = false;
+    bool mSkinWarned = false; ///< the references are set (SetSpeedBound) ///< time
+                              ///< the tangential springs advance over in ComputeForces, s: mDt, 0 in Prepare
     std::uint64_t mStep = 0;
     std::size_t mRebuilds = 0, mStepsSinceRebuild = 0;
     bool mDirty = true;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <unistd.h>
 
@@ -18,29 +19,30 @@ void SaveBed(const std::string& path, const SavedBed& b)
     // The temporary's name is the process's own: two runs that find the bed missing at once (a
     // study's parallel steps) both build it, identically, and each renames its own complete file.
     const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    {
-        h5::File f(tmp, h5::Mode::Create);
-        h5::Handle g = h5::Group(f.Id(), "bed");
-        const hsize_t n = b.position.size();
-        h5::WriteVectors(g.Id(), "position", b.position);
-        h5::WriteVectors(g.Id(), "velocity", b.velocity);
-        h5::WriteVectors(g.Id(), "angular_velocity", b.angularVelocity);
-        h5::WriteQuaternions(g.Id(), "orientation", b.orientation);
-        h5::Write(g.Id(), "template", b.templateId.data(), {n});
-        h5::Write(g.Id(), "scale", b.scale.data(), {n});
-        h5::SetAttr(g.Id(), "section", b.section);
-        h5::SetAttr(g.Id(), "material", b.material);
-        h5::SetAttr(g.Id(), "surface_height_m", b.surface);
-        h5::SetAttr(g.Id(), "flatness_rms_m", b.flatness);
-        h5::SetAttr(g.Id(), "slope_x", b.slopeX);
-        h5::SetAttr(g.Id(), "slope_y", b.slopeY);
-        h5::SetAttr(g.Id(), "builder", (long long)b.builder);
-        h5::SetAttr(g.Id(), "bulk_density_kg_m3", b.bulkDensity);
-        h5::SetAttr(g.Id(), "kinetic_energy_J", b.kineticEnergy);
-        h5::SetAttr(g.Id(), "settled", (long long)(b.settled ? 1 : 0));
-        h5::SetAttr(g.Id(), "count", (long long)n);
-    }
-    std::filesystem::rename(tmp, path);
+    h5::WriteWhole(path, tmp, "bed",
+                   [&](h5::File& f)
+                   {
+                       h5::SetAttr(f.Id(), "checksums", std::string("fletcher32"));
+                       h5::Handle g = h5::Group(f.Id(), "bed");
+                       const hsize_t n = b.position.size();
+                       h5::WriteVectors(g.Id(), "position", b.position);
+                       h5::WriteVectors(g.Id(), "velocity", b.velocity);
+                       h5::WriteVectors(g.Id(), "angular_velocity", b.angularVelocity);
+                       h5::WriteQuaternions(g.Id(), "orientation", b.orientation);
+                       h5::Write(g.Id(), "template", b.templateId.data(), {n});
+                       h5::Write(g.Id(), "scale", b.scale.data(), {n});
+                       h5::SetAttr(g.Id(), "section", b.section);
+                       h5::SetAttr(g.Id(), "material", b.material);
+                       h5::SetAttr(g.Id(), "surface_height_m", b.surface);
+                       h5::SetAttr(g.Id(), "flatness_rms_m", b.flatness);
+                       h5::SetAttr(g.Id(), "slope_x", b.slopeX);
+                       h5::SetAttr(g.Id(), "slope_y", b.slopeY);
+                       h5::SetAttr(g.Id(), "builder", (long long)b.builder);
+                       h5::SetAttr(g.Id(), "bulk_density_kg_m3", b.bulkDensity);
+                       h5::SetAttr(g.Id(), "kinetic_energy_J", b.kineticEnergy);
+                       h5::SetAttr(g.Id(), "settled", (long long)(b.settled ? 1 : 0));
+                       h5::SetAttr(g.Id(), "count", (long long)n);
+                   });
 }
 
 std::string BedFingerprint(const SavedBed& b)
@@ -62,6 +64,14 @@ SavedBed LoadBed(const std::string& path)
     Require(std::filesystem::is_regular_file(path), "bed file '", path, "' does not exist");
     h5::File f(path, h5::Mode::ReadOnly);
     Require(h5::Exists(f.Id(), "bed"), "bed file '", path, "' holds no /bed group");
+    // Beds saved with checksums say so; one that says so and has a dataset without is refused. (Beds
+    // saved before grit wrote checksums are still read.)
+    if (h5::HasAttr(f.Id(), "checksums"))
+    {
+        const std::vector<std::string> bare = h5::Unchecksummed(f.Id());
+        Require(bare.empty(), "bed file '", path, "': dataset '", bare.empty() ? "" : bare[0],
+                "' has no checksum, which the file says its datasets carry (the file was altered)");
+    }
     h5::Handle g = h5::OpenGroup(f.Id(), "bed");
     SavedBed b;
     b.position = h5::ReadVectors(g.Id(), "position");

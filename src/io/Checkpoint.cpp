@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <utility>
 
 namespace grit
@@ -22,7 +23,9 @@ void WriteReals(hid_t g, const std::string& name, const std::vector<Real>& v)
 // failing on a size. 1: 11 reals per wall-contact result, no attribute; 2: 7 reals per wall-contact
 // result; 3: the run's id (run_id), and the contact laws of docs/decisions/0001 (a state saved under
 // the old laws must not continue under the new ones).
-constexpr long long kCheckpointFormat = 3;
+// Format 4: every dataset carries the Fletcher32 checksum (io/H5.h), and a checkpoint without it is
+// refused.
+constexpr long long kCheckpointFormat = 4;
 constexpr int kResultReals = 7;    // force, torqueI, rollI (wall contacts)
 constexpr int kGeometryReals = 10; // overlap, normal, point, velocity
 
@@ -131,57 +134,61 @@ ContactList ReadContacts(hid_t loc, const std::string& name, const std::string& 
 void WriteCheckpoint(const std::string& path, const CheckpointData& d)
 {
     const std::string tmp = path + ".tmp";
-    {
-        h5::File f(tmp, h5::Mode::Create);
-        const hid_t root = f.Id();
-        h5::SetAttr(root, "scene", d.sceneText);
-        h5::SetAttr(root, "result", d.resultPath);
-        h5::SetAttr(root, "run_id", d.runId);
-        h5::SetAttr(root, "records", (long long)d.records);
-        h5::SetAttr(root, "wall_time_s", Real(d.wallSeconds));
-        h5::SetAttr(root, "format", kCheckpointFormat);
-        if (!d.bed.empty()) h5::SetAttr(root, "bed", d.bed);
-        const GranularWorld::Checkpoint& w = d.world;
-        h5::Handle g = h5::Group(root, "granular");
-        h5::SetAttr(g.Id(), "time", w.time);
-        h5::SetAttr(g.Id(), "step", (long long)w.step);
-        h5::SetAttr(g.Id(), "rebuilds", (long long)w.rebuilds);
-        h5::SetAttr(g.Id(), "steps_since_rebuild", (long long)w.stepsSinceRebuild);
-        h5::SetAttr(g.Id(), "wall_overflow", (long long)(w.wallOverflow ? 1 : 0));
-        h5::WriteVectors(g.Id(), "position", w.position);
-        h5::WriteQuaternions(g.Id(), "orientation", w.orientation);
-        h5::WriteVectors(g.Id(), "velocity", w.velocity);
-        h5::WriteVectors(g.Id(), "angular_momentum", w.angularMomentum);
-        h5::WriteVectors(g.Id(), "angular_velocity", w.angularVelocity);
-        h5::WriteVectors(g.Id(), "contact_velocity", w.contactVelocity);
-        h5::WriteVectors(g.Id(), "contact_angular_velocity", w.contactAngularVelocity);
-        h5::WriteVectors(g.Id(), "force", w.force);
-        h5::WriteVectors(g.Id(), "torque", w.torque);
-        h5::WriteVectors(g.Id(), "external_force", w.externalForce);
-        h5::WriteVectors(g.Id(), "reference", w.reference);
-        WriteReals(g.Id(), "rolling_moment", w.rollingMoment);
-        WriteReals(g.Id(), "wall_motion", w.wallMotion);
-        h5::Write(g.Id(), "wall_removed", w.wallRemoved.data(), {hsize_t(w.wallRemoved.size())});
-        h5::SetAttr(g.Id(), "force_rebuild", (long long)(w.forceRebuild ? 1 : 0));
-        WriteContacts(g.Id(), "pairs", w.pairs);
-        WriteContacts(g.Id(), "walls", w.walls);
-        // The active region's flags (ActiveRegion.h), when it is on; without them every clump resumes
-        // awake.
-        const ActiveRegion::State& a = w.active;
-        h5::SetAttr(g.Id(), "frozen_clump_steps", (long long)a.frozenClumpSteps);
-        h5::SetAttr(g.Id(), "clump_steps", (long long)a.clumpSteps);
-        if (!a.frozen.empty())
-        {
-            h5::Handle ga = h5::Group(g.Id(), "active");
-            const hsize_t n = a.frozen.size();
-            h5::Write(ga.Id(), "frozen", a.frozen.data(), {n});
-            h5::Write(ga.Id(), "wake", a.wake.data(), {n});
-            h5::Write(ga.Id(), "rest_steps", a.restCount.data(), {n});
-        }
-        WriteReals(root, "rigid", d.rigid);
-        WriteReals(root, "rig", d.rig);
-    }
-    std::filesystem::rename(tmp, path);
+    h5::WriteWhole(path, tmp, "checkpoint",
+                   [&](h5::File& f)
+                   {
+                       const hid_t root = f.Id();
+                       h5::SetAttr(root, "scene", d.sceneText);
+                       h5::SetAttr(root, "result", d.resultPath);
+                       h5::SetAttr(root, "run_id", d.runId);
+                       h5::SetAttr(root, "records", (long long)d.records);
+                       h5::SetAttr(root, "wall_time_s", Real(d.wallSeconds));
+                       h5::SetAttr(root, "format", kCheckpointFormat);
+                       if (!d.bed.empty()) h5::SetAttr(root, "bed", d.bed);
+                       const GranularWorld::Checkpoint& w = d.world;
+                       h5::Handle g = h5::Group(root, "granular");
+                       h5::SetAttr(g.Id(), "time", w.time);
+                       h5::SetAttr(g.Id(), "step", (long long)w.step);
+                       h5::SetAttr(g.Id(), "rebuilds", (long long)w.rebuilds);
+                       h5::SetAttr(g.Id(), "steps_since_rebuild", (long long)w.stepsSinceRebuild);
+                       h5::SetAttr(g.Id(), "wall_overflow", (long long)(w.wallOverflow ? 1 : 0));
+                       h5::WriteVectors(g.Id(), "position", w.position);
+                       h5::WriteQuaternions(g.Id(), "orientation", w.orientation);
+                       h5::WriteVectors(g.Id(), "velocity", w.velocity);
+                       h5::WriteVectors(g.Id(), "angular_momentum", w.angularMomentum);
+                       h5::WriteVectors(g.Id(), "angular_velocity", w.angularVelocity);
+                       h5::WriteVectors(g.Id(), "contact_velocity", w.contactVelocity);
+                       h5::WriteVectors(g.Id(), "contact_angular_velocity", w.contactAngularVelocity);
+                       h5::WriteVectors(g.Id(), "force", w.force);
+                       h5::WriteVectors(g.Id(), "torque", w.torque);
+                       h5::WriteVectors(g.Id(), "external_force", w.externalForce);
+                       h5::WriteVectors(g.Id(), "reference", w.reference);
+                       WriteReals(g.Id(), "rolling_moment", w.rollingMoment);
+                       WriteReals(g.Id(), "wall_motion", w.wallMotion);
+                       h5::Write(g.Id(), "wall_removed", w.wallRemoved.data(),
+                                 {hsize_t(w.wallRemoved.size())});
+                       h5::SetAttr(g.Id(), "force_rebuild", (long long)(w.forceRebuild ? 1 : 0));
+                       h5::SetAttr(g.Id(), "max_speed_m_s", w.maxSpeed);
+                       h5::SetAttr(g.Id(), "energy_start_J", w.energyStart);
+                       h5::SetAttr(g.Id(), "energy_scale_J", w.energyScale);
+                       WriteContacts(g.Id(), "pairs", w.pairs);
+                       WriteContacts(g.Id(), "walls", w.walls);
+                       // The active region's flags (ActiveRegion.h), when it is on; without them every clump
+                       // resumes awake.
+                       const ActiveRegion::State& a = w.active;
+                       h5::SetAttr(g.Id(), "frozen_clump_steps", (long long)a.frozenClumpSteps);
+                       h5::SetAttr(g.Id(), "clump_steps", (long long)a.clumpSteps);
+                       if (!a.frozen.empty())
+                       {
+                           h5::Handle ga = h5::Group(g.Id(), "active");
+                           const hsize_t n = a.frozen.size();
+                           h5::Write(ga.Id(), "frozen", a.frozen.data(), {n});
+                           h5::Write(ga.Id(), "wake", a.wake.data(), {n});
+                           h5::Write(ga.Id(), "rest_steps", a.restCount.data(), {n});
+                       }
+                       WriteReals(root, "rigid", d.rigid);
+                       WriteReals(root, "rig", d.rig);
+                   });
 }
 
 CheckpointData ReadCheckpoint(const std::string& path)
@@ -195,6 +202,9 @@ CheckpointData ReadCheckpoint(const std::string& path)
             ", this grit reads format ", kCheckpointFormat, " (the file was written by ",
             format < kCheckpointFormat ? "an older" : "a newer",
             " grit): run the case again from the start, without --resume");
+    const std::vector<std::string> bare = h5::Unchecksummed(root);
+    Require(bare.empty(), "checkpoint '", path, "': dataset '", bare.empty() ? "" : bare[0],
+            "' has no checksum, which every checkpoint of this format carries (the file was altered)");
     CheckpointData d;
     d.sceneText = h5::GetAttrString(root, "scene");
     d.resultPath = h5::GetAttrString(root, "result");
@@ -210,6 +220,9 @@ CheckpointData ReadCheckpoint(const std::string& path)
     w.rebuilds = std::size_t(h5::GetAttrInt(g.Id(), "rebuilds"));
     w.stepsSinceRebuild = std::size_t(h5::GetAttrInt(g.Id(), "steps_since_rebuild"));
     w.wallOverflow = h5::GetAttrInt(g.Id(), "wall_overflow") != 0;
+    w.maxSpeed = h5::GetAttrReal(g.Id(), "max_speed_m_s");
+    w.energyStart = h5::GetAttrReal(g.Id(), "energy_start_J");
+    w.energyScale = h5::GetAttrReal(g.Id(), "energy_scale_J");
     w.position = h5::ReadVectors(g.Id(), "position");
     w.orientation = h5::ReadQuaternions(g.Id(), "orientation");
     w.velocity = h5::ReadVectors(g.Id(), "velocity");

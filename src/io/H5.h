@@ -1,11 +1,19 @@
 // A thin RAII layer over the HDF5 C API: files, groups, fixed and appendable datasets, attributes.
-// Every failure throws a GritError naming the file and the object.
+// Every failure throws an error naming the file and the object: a GritError for what cannot be
+// read, a WriteFailure for what cannot be written.
+//
+// Files are written so that damage is found, not read: object headers carry HDF5's metadata
+// checksums (file format 1.8 or later) and every dataset with data is chunked with the Fletcher32
+// filter, so a flipped bit makes its read fail. Before each write, its owner reserves room on the
+// disk (File::Reserve), so a full disk or a file-size limit stops a run before HDF5 writes half of
+// an update, which would leave the file unreadable.
 #pragma once
 
 #include "core/Types.h"
 
 #include <hdf5.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,6 +34,8 @@ public:
     hid_t Id() const { return mId; }
     bool Valid() const { return mId >= 0; }
     void Reset();
+    /// Forgets the id without closing it.
+    void Release() { mId = -1; }
 
 private:
     hid_t mId = -1;
@@ -45,14 +55,36 @@ public:
     File(const std::string& path, Mode mode);
     hid_t Id() const { return mFile.Id(); }
     const std::string& Path() const { return mPath; }
-    /// Writes everything buffered to disk (what a killed run keeps).
+    /// Writes everything buffered to disk (what a killed run keeps). A WriteFailure on failure,
+    /// after which the file is abandoned (see Abandon).
     void Flush();
     void Close() { mFile.Reset(); }
+    /// Makes sure the next writes, about `bytes` in all, plus kTailBytes for a last status
+    /// attribute, fit: under the process's file-size limit (ulimit -f) and on the disk (blocks
+    /// preallocated past the file's end, or the free space where the file system cannot). Throws
+    /// a WriteFailure saying what is short, before anything is written.
+    void Reserve(std::uint64_t bytes);
+    /// After a failed write: drops the handle without closing it, so HDF5 writes nothing more into
+    /// the file (closing would write metadata that the failure has made inconsistent).
+    void Abandon();
+    bool Abandoned() const { return mAbandoned; }
+    static constexpr std::uint64_t kTailBytes = 256 * 1024;
 
 private:
     std::string mPath;
     Handle mFile;
+    bool mAbandoned = false;
 };
+
+/// Writes a file whole or not at all: `body` writes into `tmp` (a new file beside `path`), which
+/// is then renamed to `path`. On any failure (a full disk) `tmp` is removed, `path` is left as it
+/// was, and a WriteFailure "cannot write <what> '<path>': <why>; ..." is thrown.
+void WriteWhole(const std::string& path, const std::string& tmp, const std::string& what,
+                const std::function<void(File&)>& body);
+
+/// Names of the datasets under `file` that hold data without the Fletcher32 checksum (empty when
+/// every one has it): a file that should carry checksums is refused when this is not empty.
+std::vector<std::string> Unchecksummed(hid_t file);
 
 bool Exists(hid_t loc, const std::string& path);
 /// Opens a group, creating it (and its parents) when absent.

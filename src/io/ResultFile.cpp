@@ -45,6 +45,23 @@ ResultFile::ResultFile(const std::string& path, const std::vector<std::string>& 
     : mXdmfPath(XdmfPathFor(path)), mColumns(columns)
 {
     mFile = std::make_unique<h5::File>(path, h5::Mode::Create);
+    try
+    {
+        mFile->Reserve(2 * (info.sceneText.size() + info.sceneFile.size()) + columns.size() * 16384 + 262144);
+        WriteHeader(columns, info);
+    }
+    catch (const WriteFailure&)
+    {
+        // Nothing of the run is in it yet: no stub is left behind.
+        mFile->Abandon();
+        std::error_code ec;
+        std::filesystem::remove(path, ec);
+        throw;
+    }
+}
+
+void ResultFile::WriteHeader(const std::vector<std::string>& columns, const RunInfo& info)
+{
     const hid_t root = mFile->Id();
     h5::SetAttr(root, "scene_file", info.sceneFile);
     h5::SetAttr(root, "run_id", info.runId);
@@ -79,6 +96,7 @@ ResultFile::ResultFile(const std::string& path, const std::vector<std::string>& 
     : mXdmfPath(XdmfPathFor(path)), mColumns(columns), mRecords(records)
 {
     mFile = std::make_unique<h5::File>(path, h5::Mode::ReadWrite);
+    mFile->Reserve(columns.size() * 16384 + (1 << 20));
     const hid_t root = mFile->Id();
     h5::Handle ts = h5::OpenGroup(root, "timeseries");
     for (const auto& c : columns)
@@ -143,7 +161,29 @@ void ResultFile::Add(const std::vector<Real>& row)
     if (mBuffer.size() >= mFlushEvery) Flush();
 }
 
+template <typename F> void ResultFile::Guarded(F&& write)
+{
+    try
+    {
+        write();
+    }
+    catch (const WriteFailure&)
+    {
+        // A write HDF5 began and could not finish: the file holds what the last flush left, plus
+        // parts of this update; closing it would add more, so it is left as it is.
+        if (!mFile->Abandoned()) mFile->Abandon();
+        throw;
+    }
+}
+
 void ResultFile::Flush()
+{
+    // Raw rows twice over (chunks and their B-tree), a new chunk per column, metadata.
+    mFile->Reserve(mBuffer.size() * mColumns.size() * 16 + mColumns.size() * 16384 + 65536);
+    Guarded([&] { FlushRows(); });
+}
+
+void ResultFile::FlushRows()
 {
     if (!mBuffer.empty())
     {
@@ -163,6 +203,18 @@ void ResultFile::Flush()
 
 void ResultFile::Snapshot(std::uint64_t step, Real time, const ParticleStore& p,
                           const std::vector<PlacedMesh>& meshes)
+{
+    // Raw data, plus a group and about fifteen datasets' headers and chunk indexes.
+    std::uint64_t bytes = p.ClumpCount() * (13 * 8 + 12) + p.SphereCount() * 36 + 131072;
+    for (const auto& m : meshes)
+        bytes += m.mesh->vertices.size() * 24 + m.mesh->triangles.size() * 12;
+    mFile->Reserve(bytes + bytes / 4);
+    Guarded([&] { WriteSnapshot(step, time, p, meshes); });
+    Flush();
+}
+
+void ResultFile::WriteSnapshot(std::uint64_t step, Real time, const ParticleStore& p,
+                               const std::vector<PlacedMesh>& meshes)
 {
     const hid_t root = mFile->Id();
     const std::string name = SnapshotName(mSnapshots.size());
@@ -208,11 +260,18 @@ void ResultFile::Snapshot(std::uint64_t step, Real time, const ParticleStore& p,
     if (!meshes.empty()) h5::SetAttr(g.Id(), "mesh_names", names);
     mSnapshots.push_back(info);
     WriteXdmf();
-    Flush();
 }
 
 void ResultFile::Summary(const std::string& window, const std::vector<SummaryEntry>& entries,
                          const std::vector<std::pair<std::string, Real>>& attributes)
+{
+    mFile->Reserve(65536 + entries.size() * 4096 + attributes.size() * 512);
+    Guarded([&] { WriteSummary(window, entries, attributes); });
+    Flush();
+}
+
+void ResultFile::WriteSummary(const std::string& window, const std::vector<SummaryEntry>& entries,
+                              const std::vector<std::pair<std::string, Real>>& attributes)
 {
     const hid_t root = mFile->Id();
     if (h5::Exists(root, "summary")) h5::Delete(root, "summary");
@@ -227,17 +286,39 @@ void ResultFile::Summary(const std::string& window, const std::vector<SummaryEnt
         h5::SetAttr(q.Id(), "std", e.std);
         h5::SetAttr(q.Id(), "samples", (long long)e.samples);
     }
-    Flush();
 }
 
 void ResultFile::SetAttribute(const std::string& name, const std::string& value)
 {
-    h5::SetAttr(mFile->Id(), name, value);
+    mFile->Reserve(2 * value.size() + 16384);
+    Guarded([&] { h5::SetAttr(mFile->Id(), name, value); });
 }
 
 void ResultFile::SetAttribute(const std::string& name, Real value)
 {
-    h5::SetAttr(mFile->Id(), name, value);
+    mFile->Reserve(16384);
+    Guarded([&] { h5::SetAttr(mFile->Id(), name, value); });
+}
+
+bool ResultFile::SetFinalStatus(const std::string& status)
+{
+    if (mFile->Abandoned()) return false;
+    try
+    {
+        // The room a failed reservation left: every reservation keeps kTailBytes past its write.
+        mFile->Reserve(0);
+        Guarded(
+            [&]
+            {
+                h5::SetAttr(mFile->Id(), "status", status);
+                mFile->Flush();
+            });
+        return true;
+    }
+    catch (const WriteFailure&)
+    {
+        return false;
+    }
 }
 
 void ResultFile::WriteXdmf() const
@@ -282,6 +363,14 @@ void ResultFile::WriteXdmf() const
             x << "</Grid>\n";
         }
         x << "</Grid>\n</Domain>\n</Xdmf>\n";
+        x.flush();
+        if (!x)
+        {
+            std::error_code ec;
+            std::filesystem::remove(tmp, ec);
+            FailWrite("cannot write '", tmp, "' (the disk is full?); '", mXdmfPath,
+                      "' keeps its last version");
+        }
     }
     std::filesystem::rename(tmp, mXdmfPath);
 }

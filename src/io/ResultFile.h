@@ -1,6 +1,8 @@
 // The HDF5 result of a run: /timeseries (one growing dataset per column), /snapshots/<n> (particles
 // and rigid meshes), /summary, and the run's attributes; plus an XDMF file beside it for ParaView.
-// Records are buffered and flushed every few records, so a killed run keeps what was flushed.
+// Records are buffered and flushed every few records, so a killed run keeps what was flushed; every
+// write first reserves its room (h5::File::Reserve), so a full disk stops the run with the file as
+// the last flush left it.
 #pragma once
 
 #include "core/TriangleMesh.h"
@@ -60,6 +62,8 @@ public:
     /// Writes buffered rows and flushes the file to disk.
     void Flush();
     std::size_t Records() const { return mRecords + mBuffer.size(); }
+    /// Rows on disk (those of the last successful flush).
+    std::size_t FlushedRecords() const { return mRecords; }
 
     /// Writes /snapshots/<n> for the particles and meshes at `step`/`time` (s); rewrites the XDMF.
     void Snapshot(std::uint64_t step, Real time, const ParticleStore& p,
@@ -71,6 +75,11 @@ public:
     /// Sets a root attribute (e.g. wall time, status).
     void SetAttribute(const std::string& name, const std::string& value);
     void SetAttribute(const std::string& name, Real value);
+    /// After a failure: writes the root `status` into the room every reservation kept for it and
+    /// flushes; false (and nothing written) when the file was abandoned or that room is gone.
+    bool SetFinalStatus(const std::string& status);
+    /// False once a write failed part way (the file keeps what the last flush left).
+    bool Writable() const { return !mFile->Abandoned(); }
     const std::string& Path() const { return mFile->Path(); }
 
 private:
@@ -83,6 +92,14 @@ private:
         std::vector<std::size_t> vertices;
     };
     void WriteXdmf() const;
+    void WriteHeader(const std::vector<std::string>& columns, const RunInfo& info);
+    void FlushRows();
+    void WriteSnapshot(std::uint64_t step, Real time, const ParticleStore& p,
+                       const std::vector<PlacedMesh>& meshes);
+    void WriteSummary(const std::string& window, const std::vector<SummaryEntry>& entries,
+                      const std::vector<std::pair<std::string, Real>>& attributes);
+    /// Runs `write`; on a WriteFailure abandons the file (h5::File::Abandon) and rethrows.
+    template <typename F> void Guarded(F&& write);
 
     std::unique_ptr<h5::File> mFile;
     std::string mXdmfPath;

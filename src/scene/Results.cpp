@@ -144,6 +144,23 @@ std::string AddQuantity(Table& t, const std::string& quantity, int& column)
 }
 } // namespace
 
+void RequireKnownQuantities(const Scene& s, const std::vector<std::string>& columns)
+{
+    Table t;
+    t.columns = columns;
+    for (const auto& e : s.expects)
+    {
+        int c = -1;
+        const std::string unknown = AddQuantity(t, e.quantity, c);
+        if (c >= 0) continue;
+        std::string known;
+        for (const auto& n : columns)
+            known += (known.empty() ? "" : ", ") + n;
+        Fail(e.where.empty() ? s.file : e.where, ": expect '", e.name, "': quantity '", e.quantity,
+             "' names no timeseries column '", unknown, "' of this scene (columns: ", known, ")");
+    }
+}
+
 std::vector<ExpectResult> Evaluate(const Scene& s, const Table& table)
 {
     std::vector<ExpectResult> out;

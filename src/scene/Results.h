@@ -38,6 +38,11 @@ struct ExpectResult
     std::string problem; ///< why it could not be evaluated (unknown column, empty window)
 };
 
+/// Before a run: throws a GritError naming the scene file, the expectation and the columns when an
+/// `expect` entry names a quantity that is no column of `columns` (a typo found before the run, not
+/// after it).
+void RequireKnownQuantities(const Scene& s, const std::vector<std::string>& columns);
+
 /// Evaluates every `expect` entry of the scene on the timeseries.
 std::vector<ExpectResult> Evaluate(const Scene& s, const Table& t);
 

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/Log.h"
+#include "core/NumberText.h"
 #include "scene/SceneBuild.h"
 #include "scene/SceneReader.h"
 
@@ -137,18 +138,9 @@ void ReadTemplates(const SceneReader& root, Scene& s)
                 Real v[4];
                 for (int q = 0; q < 4; ++q)
                 {
-                    std::size_t used = 0;
-                    bool ok = item.seq[q].kind == SceneNode::Kind::Scalar;
-                    try
-                    {
-                        if (ok) v[q] = std::stod(item.seq[q].scalar, &used);
-                    }
-                    catch (const std::exception&)
-                    {
-                        ok = false;
-                    }
-                    ok =
-                        ok && used == item.seq[q].scalar.size() && std::isfinite(v[q]) && (q < 3 || v[q] > 0);
+                    const bool ok = item.seq[q].kind == SceneNode::Kind::Scalar &&
+                                    ParseNumberText(item.seq[q].scalar, v[q]) && std::isfinite(v[q]) &&
+                                    (q < 3 || v[q] > 0);
                     Require(ok, DescribeAt(item.seq[q], path + "." + std::to_string(q),
                                            q < 3 ? "a finite coordinate (m)" : "a positive radius (m)"));
                 }
@@ -484,6 +476,8 @@ void ReadSolver(const SceneReader& root, Scene& s)
     v.skin = r.Number("skin", Range::NonNegative(), "m", 0.0);
     v.maxInitialOverlap = r.Number("max_initial_overlap", Range::NonNegative(), "", 0.1);
     v.maxSpeed = r.Number("max_speed", Range::NonNegative(), "m/s", -1.0);
+    v.maxOverlap = r.Number("max_overlap", Range::NonNegative(), "", 1.0);
+    v.maxEnergyGain = r.Number("max_energy_gain", Range::NonNegative(), "", 1.0);
     // On for a wheel rig (its soil far ahead of and behind the wheel is at rest), off otherwise.
     ActiveRegionSettings& a = v.activeRegion;
     a.enabled = s.wheel.has_value();

@@ -135,6 +135,8 @@ struct SolverSpec
     Real skin = 0;                 ///< m, 0: the engine's default
     Real maxInitialOverlap = 0.1;  ///< largest overlap at the start / the smaller radius (0: any)
     Real maxSpeed = -1;            ///< m/s: a faster particle means the run blew up (0: unbounded, < 0: auto)
+    Real maxOverlap = 1.0;         ///< deepest overlap during the run / the smaller radius (0: any)
+    Real maxEnergyGain = 1.0;      ///< energy rise allowed without work done, of the start's (0: any)
     /// `solver.active_region`: soil at rest far from the bodies frozen (on by default for a wheel rig).
     ActiveRegionSettings activeRegion;
     /// m: the point the rigid (Bullet, single-precision) world measures coordinates from; see

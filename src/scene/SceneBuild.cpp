@@ -24,6 +24,8 @@ WorldSettings MakeWorldSettings(const Scene& s)
     w.skin = s.solver.skin;
     w.maxInitialOverlap = s.solver.maxInitialOverlap;
     w.maxSpeed = s.solver.maxSpeed;
+    w.maxOverlap = s.solver.maxOverlap;
+    w.maxEnergyGain = s.solver.maxEnergyGain;
     w.activeRegion = s.solver.activeRegion;
     return w;
 }

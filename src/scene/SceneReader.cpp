@@ -1,9 +1,13 @@
 #include "scene/SceneReader.h"
 
 #include "core/Error.h"
+#include "core/NumberText.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 namespace grit
@@ -120,17 +124,13 @@ namespace
 {
 bool ParseReal(const std::string& s, Real& out)
 {
-    if (s.empty()) return false;
-    std::size_t used = 0;
-    try
-    {
-        out = std::stod(s, &used);
-    }
-    catch (const std::exception&)
-    {
-        return false;
-    }
-    return used == s.size();
+    return ParseNumberText(s, out);
+}
+
+// " (why)" after the value, when the grammar gave a reason.
+std::string Because(const std::string& why)
+{
+    return why.empty() || why == "not a number" || why == "not an integer" ? "" : "; " + why;
 }
 } // namespace
 
@@ -138,7 +138,10 @@ Real SceneReader::Number(const std::string& key, const Range& r, const std::stri
 {
     const std::string expected = "a number " + r.Describe() + (unit.empty() ? "" : " (" + unit + ")");
     Real x = 0;
-    if (!ParseReal(Scalar(key, expected), x) || !std::isfinite(x) || !r.Contains(x)) Error(key, expected);
+    std::string why;
+    if (!ParseNumberText(Scalar(key, expected), x, &why))
+        Fail(DescribeAt(Get(key), Child(key), expected) + Because(why));
+    if (!std::isfinite(x) || !r.Contains(x)) Error(key, expected);
     return x;
 }
 
@@ -151,17 +154,10 @@ long SceneReader::Integer(const std::string& key, long lo, long hi) const
 {
     const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     const std::string s = Scalar(key, expected);
-    std::size_t used = 0;
     long v = 0;
-    try
-    {
-        v = std::stol(s, &used);
-    }
-    catch (const std::exception&)
-    {
-        Error(key, expected);
-    }
-    if (used != s.size() || v < lo || v > hi) Error(key, expected);
+    std::string why;
+    if (!ParseIntegerText(s, v, &why)) Fail(DescribeAt(Get(key), Child(key), expected) + Because(why));
+    if (v < lo || v > hi) Error(key, expected);
     return v;
 }
 

@@ -61,6 +61,11 @@ SceneNode Convert(const YAML::Node& y, const std::string& file, std::size_t& bud
     case YAML::NodeType::Scalar:
         n.kind = SceneNode::Kind::Scalar;
         n.scalar = y.Scalar();
+        // yaml-cpp tags a plain scalar "?" and a quoted one "!"; anything else was written as a tag
+        // (!!str, !!float, !custom), which grit does not read: refused rather than ignored.
+        Require(y.Tag() == "?" || y.Tag() == "!" || y.Tag().empty(), file, ":", y.Mark().line + 1, ":",
+                y.Mark().column + 1, ": YAML tag '", y.Tag(), "' on '", y.Scalar(),
+                "': grit reads no tags (values are read by their key); write the value without it");
         break;
     case YAML::NodeType::Sequence:
         n.kind = SceneNode::Kind::Sequence;
@@ -234,7 +239,10 @@ SceneNode ParseSceneText(const std::string& text, const std::string& file)
     try
     {
         std::size_t budget = kMaxSceneNodes;
-        return Convert(YAML::Load(text), file, budget);
+        const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+        Require(docs.size() <= 1, file, ": holds ", docs.size(),
+                " YAML documents (separated by '---'); grit reads one");
+        return Convert(docs.empty() ? YAML::Node() : docs[0], file, budget);
     }
     catch (const YAML::Exception& e)
     {

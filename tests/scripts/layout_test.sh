@@ -7,9 +7,9 @@ rm -rf "$work/drop" "$work/wheel" "$work/coarse" "$work/blown" "$work/long"; mkd
 "$grit" run "$src/tests/scenes/chung_ooi_2_al_plane.yaml" -o "$work/drop" --quiet --set output.snapshot_every=100
 /usr/bin/python3 "$src/tests/scripts/check_layout.py" "$work/drop/result.h5"
 # A given time step beyond the Rayleigh step runs, with a warning naming the scene and the key (its
-# sphere leaves at hundreds of m/s, which the speed bound would stop: off here).
+# sphere leaves at hundreds of m/s, which the speed bound and the energy watch would stop: off here).
 warn=$("$grit" run "$src/tests/scenes/chung_ooi_3_restitution.yaml" -o "$work/coarse" --quiet \
-  --set solver.time_step=1e-5 --set solver.end_time=1e-4 --set 'expect=[]' --set solver.max_speed=0 2>&1 >/dev/null)
+  --set solver.time_step=1e-5 --set solver.end_time=1e-4 --set 'expect=[]' --set solver.max_speed=0 --set solver.max_energy_gain=0 2>&1 >/dev/null)
 [[ "$warn" == *"chung_ooi_3_restitution.yaml: solver.time_step = 1e-05 s is "*"times the Rayleigh step"* ]] ||
   { echo "no warning for a time step beyond the Rayleigh step: '$warn'"; exit 1; }
 # The result names the commit the binary was built from (found at build time, not configure time:

@@ -218,7 +218,7 @@ TEST_CASE("A checkpoint of another format is refused by name, not by a size", "[
         REQUIRE(h5::HasAttr(f.Id(), "format"));
         H5Adelete(f.Id(), "format");
     }
-    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("has format 1, this grit reads format 3") &&
+    CHECK_THROWS_WITH(RunScene(again), Catch::Contains("has format 1, this grit reads format 4") &&
                                            Catch::Contains("written by an older grit"));
 }
 
@@ -237,7 +237,7 @@ TEST_CASE("An input error found part way through a run names the scene and keeps
     CHECK_THROWS_AS(RunScene(o), GritError);
     CHECK_THROWS_WITH(RunScene(o),
                       Catch::StartsWith(o.scene + ": mesh wall: pose and velocities must be finite") &&
-                          Catch::Contains("keeps its 1 records"));
+                          Catch::Contains("keeps its first 1 records"));
     h5::File f((dir / "out" / "result.h5").string(), h5::Mode::ReadOnly);
     CHECK_THAT(h5::GetAttrString(f.Id(), "status"), Catch::StartsWith("failed: mesh wall"));
 }
@@ -396,7 +396,7 @@ TEST_CASE("A run that blows up fails naming the particle, keeping its rows and i
     }
     CHECK_THAT(message, Catch::StartsWith(o.scene + ": the state became non-finite"));
     CHECK_THAT(message, Catch::Contains("particle 0 (id 0)") && Catch::Contains("by the end of step 25") &&
-                            Catch::Contains("keeps its 5 records") && Catch::Contains("holds step 20"));
+                            Catch::Contains("keeps its first 5 records") && Catch::Contains("holds step 20"));
     const std::string result = (dir / "out" / "result.h5").string();
     {
         h5::File f(result, h5::Mode::ReadOnly);

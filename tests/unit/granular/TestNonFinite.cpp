@@ -105,6 +105,7 @@ TEST_CASE("A blow-up without NaN (a step far beyond the stable one) stops the ru
         WorldSettings ws;
         ws.gravity = Vec3::Zero();
         ws.maxSpeed = maxSpeed;
+        ws.maxEnergyGain = maxSpeed == 0 ? 0.0 : 1.0; // the unbounded run: no energy watch either
         GranularWorld w(ws);
         const TemplateId t = w.AddTemplate(ClumpTemplate("s", {{Vec3::Zero(), 0.01}}));
         const MaterialId m = w.Materials().Add(Elastic("m", 1e8, 0.25, 2500));

@@ -94,6 +94,18 @@ TEST_CASE("Scene errors name file, line, column, key path and the expected form"
         Names(ErrorOf(Variant("poisson_ratio: 0.25", "poisson_ratio: 0.7")), "4:48",
               "materials.sand.poisson_ratio", "in [0, 0.5)");
     }
+    SECTION("one number grammar: forms YAML 1.1 tools read otherwise, tags, two documents")
+    {
+        Names(ErrorOf(Variant("end_time: 0.02", "end_time: 0x1p-6")), "18:13", "solver.end_time",
+              "C hex floats");
+        Names(ErrorOf(Variant("end_time: 0.02", "end_time: 002")), "18:13", "solver.end_time",
+              "leading zero");
+        Names(ErrorOf(Variant("end_time: 0.02", "end_time: 1e-320")), "18:13", "solver.end_time",
+              "smallest normal double");
+        Names(ErrorOf(Variant("end_time: 0.02", "end_time: !!str 0.02")), "18:13", "YAML tag", "no tags");
+        CHECK_THAT(ErrorOf(std::string(kMinimalScene) + "---\ngrit: 1\n"),
+                   Catch::Contains("scene.yaml") && Catch::Contains("2 YAML documents"));
+    }
     SECTION("non-finite number")
     {
         Names(ErrorOf(Variant("density: 2500", "density: .inf")), "4:63", "materials.sand.density",
