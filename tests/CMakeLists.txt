@@ -85,6 +85,9 @@ add_test(NAME io.concurrent_writers_refused
 add_test(NAME io.disk_full_keeps_result
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/disk_full.sh $<TARGET_FILE:grit> ${CMAKE_CURRENT_SOURCE_DIR}/scenes
           ${CMAKE_CURRENT_BINARY_DIR}/disk-full-test)
+add_test(NAME plugins.grit_run_loads_library
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plugin_run.sh $<TARGET_FILE:grit> $<TARGET_FILE:grit_test_plugin>
+          ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/plugin-run-test)
 add_test(NAME io.signal_stops_bed_build
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/signal_bed.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/signal-bed-test)

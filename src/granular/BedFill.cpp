@@ -51,6 +51,14 @@ std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
     // apart at this spacing, and a site half a spacing from a face keeps its clump inside the box.
     const Real minSpacing = 2.0 * t.BoundingRadius() * f.scale.Largest() / (1.0 - 2.0 * f.jitter);
     const Vec3 ext = f.hi - f.lo;
+    // A box of kilometres would ask for more sites than memory holds (std::bad_alloc before, with no
+    // word of the box): refused with its estimate, in doubles so that no count overflows first.
+    const Real sites3 = std::floor(ext.x() / minSpacing) * std::floor(ext.y() / minSpacing) *
+                        std::floor(ext.z() / minSpacing);
+    Require(!(sites3 > 1e8), "lattice fill: the box (", ext.x(), " x ", ext.y(), " x ", ext.z(),
+            " m) holds about ", sites3, " lattice sites for particles ", minSpacing,
+            " m apart, beyond the 1e8 a fill may have (about 1.6 kB of memory per sphere); check the box's "
+            "unit (m)");
     const int nx = int(std::floor(ext.x() / minSpacing)), ny = int(std::floor(ext.y() / minSpacing)),
               nz = int(std::floor(ext.z() / minSpacing));
     Require(nx > 0 && ny > 0 && nz > 0, "lattice fill: the box (", ext.x(), " x ", ext.y(), " x ", ext.z(),

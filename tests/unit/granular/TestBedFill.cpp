@@ -231,3 +231,19 @@ TEST_CASE("The upper envelope of a regular layer does not depend on where its po
         CHECK(UpperEnvelopeMean(p, lo, hi, r / 20) == Approx(exact).epsilon(4e-3));
     }
 }
+
+TEST_CASE("A fill box far too large for memory is refused with its estimate, not by bad_alloc",
+          "[granular][bed]")
+{
+    // 1 cm spheres in a 10 km x 10 km x 0.1 m box: about 1.4e10 sites at 2.67 cm.
+    auto s = SandScene(0.01);
+    LatticeFill f;
+    f.lo = Vec3(-5000, -5000, 0.0);
+    f.hi = Vec3(5000, 5000, 0.1);
+    f.count = std::size_t(1) << 40;
+    f.templateId = s.sphere;
+    f.scale = ScaleDistribution::Normal(0.1, 0.8, 1.2);
+    CHECK_THROWS_WITH(FillLattice(*s.world, f), Catch::Contains("lattice sites") && Catch::Contains("1e8") &&
+                                                    Catch::Contains("10000 x 10000 x 0.1 m"));
+    CHECK(s.world->Particles().ClumpCount() == 0);
+}
