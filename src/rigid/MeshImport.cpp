@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 namespace grit
@@ -81,6 +82,29 @@ MeshImportReport WeldAndClean(TriangleMesh& mesh, Real tolerance, const std::str
     return report;
 }
 
+namespace
+{
+// A PLY header states its element counts; one that declares more vertices or faces than the file's
+// bytes can hold (each takes at least 3 bytes, binary or ASCII) is refused at once, before the
+// importer sizes its buffers by it (a header claiming 1e9 vertices took it half a minute).
+void RequirePlausiblePlyHeader(const std::string& path, std::uintmax_t bytes)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return; // not PLY: the importer decides
+    for (int k = 0; k < 1000 && std::getline(in, line); ++k)
+    {
+        if (line.rfind("end_header", 0) == 0) return;
+        std::istringstream words(line);
+        std::string keyword, element;
+        double count = 0;
+        if (words >> keyword >> element >> count && keyword == "element" && count * 3 > double(bytes))
+            Fail("mesh file '", path, "': its PLY header declares ", count, " ", element,
+                 " elements, more than its ", bytes, " bytes can hold (a damaged or truncated file)");
+    }
+}
+} // namespace
+
 TriangleMesh LoadMesh(const std::string& path, const MeshTransform& tf, Real weldTolerance,
                       MeshImportReport* report)
 {
@@ -92,6 +116,7 @@ TriangleMesh LoadMesh(const std::string& path, const MeshTransform& tf, Real wel
         Require(bool(probe), "mesh file '", path, "': cannot be opened for reading");
     }
     Require(fs::file_size(path) > 0, "mesh file '", path, "': is empty");
+    RequirePlausiblePlyHeader(path, fs::file_size(path));
     Require(tf.scale.allFinite() && (tf.scale.array() != 0).all(), "mesh file '", path,
             "': scale must be three finite non-zero numbers");
     Assimp::Importer importer;

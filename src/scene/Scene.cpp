@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
@@ -191,7 +192,13 @@ Quat ReadOrientation(const SceneReader& r)
     if (!r.Has("orientation")) return Quat::Identity();
     const std::vector<Real> q = r.Numbers("orientation", 4, "unit quaternion w, x, y, z");
     const Quat out(q[0], q[1], q[2], q[3]);
-    if (std::abs(out.norm() - 1) > 1e-6) r.Error("orientation", "a unit quaternion [w, x, y, z]");
+    if (std::abs(out.norm() - 1) > 1e-6)
+    {
+        std::ostringstream what;
+        what << "a unit quaternion [w, x, y, z] (norm within 1e-6 of 1; this one's norm is "
+             << std::setprecision(10) << out.norm() << ")";
+        r.Error("orientation", what.str());
+    }
     return out.normalized();
 }
 

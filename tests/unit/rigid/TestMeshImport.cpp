@@ -125,6 +125,13 @@ TEST_CASE("Missing, empty, unreadable, triangle-free and non-finite files give e
     CHECK_THROWS_AS(LoadMesh(TempDir().string()), GritError);
     CHECK_THROWS_WITH(LoadMesh(Write("nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n")),
                       Catch::Contains("nan.obj") && Catch::Contains("not finite"));
+    // A header claiming a billion vertices in a file of a hundred bytes: refused at once.
+    CHECK_THROWS_WITH(
+        LoadMesh(Write("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                                   "property float x\nproperty float y\nproperty float z\n"
+                                   "element face 1\nproperty list uchar int vertex_indices\n"
+                                   "end_header\n")),
+        Catch::Contains("huge.ply") && Catch::Contains("declares 1e+09 vertex elements"));
 }
 
 TEST_CASE("The shipped wheel mesh is closed with the paper's radius to 0.1 mm", "[mesh]")
