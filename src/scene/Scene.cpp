@@ -99,6 +99,12 @@ void ReadPairs(const SceneReader& root, Scene& s)
                       "friction coefficients of granular contacts lie between 0 and about 1");
         Plausible(s, r.Node().Find("surface_energy"), r.Child("surface_energy"), p.props.surfaceEnergy, 0,
                   1e3, "J/m^2", "JKR surface energies of soils and powders are up to some tens of J/m^2");
+        // The damping law's beta = ln e / sqrt(ln^2 e + pi^2) tends to -1 only logarithmically: a
+        // head-on drop (chung_ooi_3_restitution.yaml) rebounds at 0.00093 for e = 1e-6 and 0.0011
+        // for e = 1e-300, so a nominal e below 1e-3 is not the one a contact gets.
+        Plausible(
+            s, r.Node().Find("restitution"), r.Child("restitution"), p.props.restitution, 1e-3, 1, "",
+            "the Hertz-Mindlin damping gives no rebound below about e = 0.001, whatever smaller e is set");
         r.Finish();
         s.pairs.push_back(p);
     }

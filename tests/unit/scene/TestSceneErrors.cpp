@@ -215,6 +215,12 @@ TEST_CASE("Values of the right form but unlike any physical one are accepted wit
     CHECK(warned("materials.sand.youngs_modulus = 25 Pa lies outside [1000, 1e+13] Pa"));
     CHECK(warned("pairs.1.static_friction = 50 lies outside [0, 10]"));
     CHECK(warned("|gravity| = 981000 m/s^2 lies outside [0, 10000] m/s^2"));
+    // A restitution below what the damping law reaches (a drop rebounds at about 0.001 however
+    // small it is set).
+    const Scene e = LoadScene(file, {"pairs.1.restitution=1e-300"});
+    REQUIRE(e.warnings.size() == 1);
+    CHECK_THAT(e.warnings[0], Catch::Contains("--set pairs.1.restitution") &&
+                                  Catch::Contains("pairs.1.restitution = 1e-300 lies outside [0.001, 1]"));
     // The same values from a file name the file's line.
     const std::string chain = WriteText(dir, "chain.yaml",
                                         Variant("ball: {spheres: [[0, 0, 0, 0.01]]}",
