@@ -232,6 +232,7 @@ int CheckMain(int argc, char** argv)
             {
                 const Scene s = LoadScene(file, a.overrides, a.loadPlugins);
                 ValidateMeshes(s);
+                CheckBedFill(s);
                 if (!s.pluginLibrary.empty() && !a.loadPlugins)
                     std::printf("# %s: contact_model.library %s not loaded (--load-plugins checks it)\n",
                                 file.c_str(), s.pluginLibrary.c_str());

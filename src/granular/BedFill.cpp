@@ -1,5 +1,7 @@
 #include "granular/BedFill.h"
+
 #include "granular/SurfaceMap.h"
+#include <array>
 
 #include "core/Error.h"
 
@@ -40,12 +42,11 @@ Real ScaleDistribution::Largest() const
     return *std::max_element(scales.begin(), scales.end());
 }
 
-std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
+std::array<int, 3> LatticeShape(const LatticeFill& f, const ClumpTemplate& t)
 {
     Require(f.scale.minScale > 0 && f.scale.maxScale >= f.scale.minScale,
             "lattice fill: scale range must satisfy 0 < min <= max");
     Require(f.scale.scales.size() == f.scale.weights.size(), "lattice fill: one weight per discrete scale");
-    const ClumpTemplate& t = world.Template(f.templateId);
     Require(f.jitter >= 0 && f.jitter < 0.5, "lattice fill: jitter must be in [0, 0.5)");
     // Two neighbours jittered towards each other by `jitter` spacings each stay a bounding diameter
     // apart at this spacing, and a site half a spacing from a face keeps its clump inside the box.
@@ -63,6 +64,14 @@ std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
               nz = int(std::floor(ext.z() / minSpacing));
     Require(nx > 0 && ny > 0 && nz > 0, "lattice fill: the box (", ext.x(), " x ", ext.y(), " x ", ext.z(),
             " m) is smaller than one particle (", minSpacing, " m apart)");
+    return {nx, ny, nz};
+}
+
+std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
+{
+    const std::array<int, 3> shape = LatticeShape(f, world.Template(f.templateId));
+    const int nx = shape[0], ny = shape[1], nz = shape[2];
+    const Vec3 ext = f.hi - f.lo;
     // The sites span the whole box, each axis with its own spacing (at least minSpacing). A lattice
     // of one spacing starting at lo left the remainder, up to a spacing, empty at the hi faces: the
     // reduced rig's beds had one row in eleven missing at the +y wall, and settled tilted by about

@@ -1,6 +1,8 @@
 // Fills a box with clumps on a jittered lattice (the first stage of building a bed).
 #pragma once
 
+#include <array>
+
 #include "core/Random.h"
 #include "granular/World.h"
 
@@ -45,6 +47,10 @@ struct LatticeFill
 /// [lo, hi] evenly, each axis spaced by at least 2 x bounding radius x maxScale / (1 - 2 jitter) (m),
 /// filled layer by layer from lo.z (a partial top layer at random sites). Returns the number placed.
 std::size_t FillLattice(GranularWorld& world, const LatticeFill& fill);
+/// The lattice FillLattice would lay for template `t`: its site counts along x, y and z. Throws
+/// what FillLattice would, before anything is placed: a box smaller than one particle, or one
+/// holding more than 1e8 sites (so `grit check` finds both without filling).
+std::array<int, 3> LatticeShape(const LatticeFill& fill, const ClumpTemplate& t);
 
 /// A bed's surface from the highest sphere top in each column of an nx x ny grid over [lo, hi] in x
 /// and y (columns with no sphere count as height lo.z()).

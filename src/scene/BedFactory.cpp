@@ -185,6 +185,25 @@ SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled, const s
 
 } // namespace
 
+void CheckBedFill(const Scene& s)
+{
+    if (!s.bed) return;
+    const BedSpec& b = *s.bed;
+    LatticeFill fill;
+    if (const ScaleDistribution* d = FindDistribution(s, b.distribution)) fill.scale = *d;
+    fill.lo = b.lo;
+    fill.hi = Vec3(b.lo.x() + (b.hi.x() - b.lo.x()) / b.blocks, b.hi.y(), b.lo.z() + b.fillHeight);
+    const TemplateSpec& t = s.templates.at(TemplateIndex(s, b.templateName));
+    try
+    {
+        LatticeShape(fill, ClumpTemplate(t.name, t.spheres));
+    }
+    catch (const GritError& e)
+    {
+        Fail(s.file, ": bed.box / bed.fill_height / bed.blocks: ", e.what());
+    }
+}
+
 SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>& progress)
 {
     Require(s.bed.has_value(), s.file, ": bed: the scene has no 'bed' section");

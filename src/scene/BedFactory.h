@@ -17,6 +17,10 @@ namespace grit
 /// Builds the scene's bed (the scene must have a 'bed' section). `progress` gets a line of text
 /// now and then. Returns the settled bed with its report (count, bulk density, surface, flatness).
 SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>& progress = {});
+/// Checks, without filling, that the bed's fill box holds its lattice (LatticeShape): a box
+/// smaller than one particle or beyond 1e8 sites is a GritError naming the scene file and the keys.
+/// `grit check` calls it; BuildBed meets the same errors.
+void CheckBedFill(const Scene& s);
 
 /// The scene's bed: loaded from its file when that exists and was built from the same bed
 /// section, built and saved otherwise. A file built from another section, or by another version of

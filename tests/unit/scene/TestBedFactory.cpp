@@ -234,3 +234,19 @@ TEST_CASE("A bin smaller than one particle is refused naming the scene and the b
     CHECK_THROWS_WITH(BuildBed(LoadScene(WriteText(dir, "tiny.yaml", text))),
                       Catch::Contains("tiny.yaml: bed.box") && Catch::Contains("smaller than one particle"));
 }
+
+TEST_CASE("A bed box too small or too large for its fill is found without filling it, naming the keys",
+          "[scene][bed]")
+{
+    const std::string quickstart = GRIT_SOURCE_DIR "/scenes/quickstart.yaml";
+    CHECK_NOTHROW(CheckBedFill(LoadScene(quickstart)));
+    // A 1 cm bin (passed `grit check` before, refused only once a run began filling it).
+    CHECK_THROWS_WITH(
+        CheckBedFill(LoadScene(quickstart, {"bed.box={lo: [0, 0, 0], hi: [0.01, 0.01, 0.01]}"})),
+        Catch::Contains("quickstart.yaml: bed.box / bed.fill_height / bed.blocks") &&
+            Catch::Contains("smaller than one particle"));
+    // A bin in kilometres (a unit mistake; ended in std::bad_alloc).
+    CHECK_THROWS_WITH(CheckBedFill(LoadScene(quickstart, {"bed.box={lo: [0, 0, 0], hi: [10000, 10000, 1]}"})),
+                      Catch::Contains("bed.box") && Catch::Contains("lattice sites") &&
+                          Catch::Contains("1e8"));
+}
