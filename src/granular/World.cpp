@@ -223,14 +223,10 @@ void GranularWorld::SetEnergyReference()
         scale += 0.5 * P.mass[c] * P.velocity[c].squaredNorm() +
                  0.5 * P.angularVelocity[c].dot(P.angularMomentum[c]) +
                  P.mass[c] * g.norm() * (hi - P.position[c].dot(down));
-    const std::vector<SphereKinematics>& K = P.sphereKinematics;
     const Domain::Image image = mSettings.domain.MakeImage();
     for (std::size_t k = 0; k < mPairs.Size(); ++k)
     {
-        const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
-        const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
-        const Vec3 d = mSettings.domain.AnyPeriodic() ? Vec3(image(A.x - B.x)) : Vec3(A.x - B.x);
-        const Real delta = A.r + B.r - d.norm();
+        const Real delta = PairOverlap(k, image);
         if (delta > 0 && k < mPairSlot.size()) scale += 0.5 * mPairResult[mPairSlot[k]].force.norm() * delta;
     }
     for (std::size_t k = 0; k < mWallContacts.Size(); ++k)
@@ -239,6 +235,15 @@ void GranularWorld::SetEnergyReference()
     mEnergyStart = MechanicalEnergy();
     mEnergyScale = scale;
     mWatching = true;
+}
+
+Real GranularWorld::PairOverlap(std::size_t k, const Domain::Image& image) const
+{
+    const std::vector<SphereKinematics>& K = mParticles.sphereKinematics;
+    const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
+    const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
+    const Vec3 d = mSettings.domain.AnyPeriodic() ? Vec3(image(A.x - B.x)) : Vec3(A.x - B.x);
+    return A.r + B.r - d.norm();
 }
 
 Real GranularWorld::MechanicalEnergy() const
@@ -282,15 +287,13 @@ void GranularWorld::RequireBoundedOverlaps(bool midStep) const
     const ParticleStore& P = mParticles;
     const std::vector<SphereKinematics>& K = P.sphereKinematics;
     const Domain::Image image = mSettings.domain.MakeImage();
-    const bool periodic = mSettings.domain.AnyPeriodic();
     Real worst = 0, depth = 0, radius = 0;
     std::string what;
     for (std::size_t k = 0; k < mPairs.Size(); ++k)
     {
         const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
         const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
-        const Vec3 d = periodic ? Vec3(image(A.x - B.x)) : Vec3(A.x - B.x);
-        const Real r = std::min(A.r, B.r), delta = A.r + B.r - d.norm();
+        const Real r = std::min(A.r, B.r), delta = PairOverlap(k, image);
         if (delta > f * r && delta / r > worst)
         {
             worst = delta / r;
@@ -361,7 +364,6 @@ void GranularWorld::RequireModestOverlaps() const
     const ParticleStore& P = mParticles;
     const std::vector<SphereKinematics>& K = P.sphereKinematics;
     const Domain::Image image = mSettings.domain.MakeImage();
-    const bool periodic = mSettings.domain.AnyPeriodic();
     auto fail = [&](const std::string& what, Real delta, Real r)
     {
         std::ostringstream s;
@@ -374,9 +376,7 @@ void GranularWorld::RequireModestOverlaps() const
     {
         const SphereKinematics& A = K[KeyFirst(mPairs.key[k])];
         const SphereKinematics& B = K[KeySecond(mPairs.key[k])];
-        Vec3 d = A.x - B.x;
-        if (periodic) d = image(d);
-        const Real delta = A.r + B.r - d.norm(), r = std::min(A.r, B.r);
+        const Real delta = PairOverlap(k, image), r = std::min(A.r, B.r);
         if (delta > f * r)
             fail("particle " + std::to_string(P.id[A.owner]) + " and particle " +
                      std::to_string(P.id[B.owner]),

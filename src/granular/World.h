@@ -164,6 +164,9 @@ private:
     void SetSpeedBound();
     /// Sets the energy watch's reference (mEnergyStart, mEnergyScale) from the present state.
     void SetEnergyReference();
+    /// Overlap of neighbour pair k (mPairs), m: the radii's sum less the centres' distance (by the
+    /// minimum image on periodic axes); negative while apart.
+    Real PairOverlap(std::size_t k, const Domain::Image& image) const;
     /// Kinetic (translational and rotational) plus gravitational energy of the particles, J.
     Real MechanicalEnergy() const;
     /// True while something may do work on the particles: a wall that moves or moves its surface

@@ -56,7 +56,7 @@ check(study.next_clear("/o", todo[:2], [steps["s1311"]]) is None, "nothing clear
 check(study.next_clear("/o", todo, []) is steps["m1311"], "nothing running: the first step")
 # Every step's real command line parses with its tool's own parser, and asks for the cases the step
 # counts: the paper's slips start with "-0.059", which argparse takes for an option unless the value
-# is joined to its flag (the seventh session's study skipped its slip sweeps for that).
+# is joined to its flag (a study once skipped its slip sweeps for that).
 for name, step in steps.items():
     cmd = study.command("/o", step)
     tool = study.tool_module(os.path.basename(cmd[0]))
