@@ -3,6 +3,9 @@ add_library(grit_plugins STATIC BuiltinPlugins.cpp contact/HertzMindlin.cpp cont
 target_include_directories(grit_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_plugins PUBLIC grit_granular)
 
+if(NOT GRIT_WITH_RIGID)
+  return()
+endif()
 add_library(grit_driver_plugins STATIC BuiltinDrivers.cpp driver/ConstantSlip.cpp driver/JointDrivers.cpp)
 target_include_directories(grit_driver_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_driver_plugins PUBLIC grit_coupling)

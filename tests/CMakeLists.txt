@@ -1,6 +1,8 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
-add_executable(grit_tests
+# The granular engine's tests: they link no Bullet, assimp, HDF5 or yaml-cpp, and build and run
+# with GRIT_WITH_RIGID=OFF.
+add_executable(grit_granular_tests
   main.cpp
   unit/granular/TestClumpTemplate.cpp
   unit/granular/TestHertzImpact.cpp
@@ -19,17 +21,37 @@ add_executable(grit_tests
   unit/granular/TestNonFinite.cpp
   unit/granular/TestHealthWatch.cpp
   unit/core/TestNumberText.cpp
-  unit/app/TestRunChecks.cpp
   unit/granular/TestSurfaceMap.cpp
   unit/granular/TestBedFill.cpp
   unit/granular/TestActiveRegion.cpp
+  unit/plugins/TestContactGolden.cpp
+  unit/granular/TestMeshWall.cpp
+  unit/granular/TestMovingWall.cpp
+)
+target_include_directories(grit_granular_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grit_granular_tests PRIVATE grit_plugins Catch2::Catch2)
+target_compile_definitions(grit_granular_tests PRIVATE GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The test plugin resolves grit's symbols from the test executable, which exports them.
+add_library(grit_test_plugin MODULE plugins/LinearSpringPlugin.cpp)
+target_link_libraries(grit_test_plugin PRIVATE Eigen3::Eigen)
+target_include_directories(grit_test_plugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
+set_target_properties(grit_granular_tests PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(grit_granular_tests grit_test_plugin)
+target_compile_definitions(grit_granular_tests PRIVATE GRIT_TEST_PLUGIN_PATH="$<TARGET_FILE:grit_test_plugin>")
+catch_discover_tests(grit_granular_tests)
+if(NOT GRIT_WITH_RIGID)
+  return()
+endif()
+
+# Everything above the granular engine: rigid bodies, coupling, scenes, files, the run machinery.
+add_executable(grit_tests
+  main.cpp
+  unit/app/TestRunChecks.cpp
   unit/rigid/TestMeshImport.cpp
   unit/rigid/TestRigidWorld.cpp
   unit/rigid/TestMeshMass.cpp
   unit/rigid/TestRigidJoints.cpp
-  unit/coupling/TestMeshWall.cpp
   unit/coupling/TestWheelRig.cpp
-  unit/coupling/TestMovingWall.cpp
   unit/coupling/TestJointDrivers.cpp
   unit/scene/TestSceneErrors.cpp
   unit/scene/TestSceneRoundTrip.cpp
@@ -39,25 +61,19 @@ add_executable(grit_tests
   unit/scene/TestBodySinkage.cpp
   unit/io/TestH5File.cpp
   unit/app/TestResume.cpp
-  unit/plugins/TestContactGolden.cpp
 )
 target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_tests PRIVATE grit_app grit_plugins grit_driver_plugins grit_rigid grit_coupling Catch2::Catch2)
 target_compile_definitions(grit_tests PRIVATE GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GRIT_TEST_BED_DIR="${CMAKE_CURRENT_BINARY_DIR}/scene-tests/beds")
-# The test plugin resolves grit's symbols from the test executable, which exports them.
-add_library(grit_test_plugin MODULE plugins/LinearSpringPlugin.cpp)
-target_link_libraries(grit_test_plugin PRIVATE Eigen3::Eigen)
-target_include_directories(grit_test_plugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(grit_tests PROPERTIES ENABLE_EXPORTS ON)
 add_library(grit_test_side_effect_plugin MODULE plugins/SideEffectPlugin.cpp)
 target_link_libraries(grit_test_side_effect_plugin PRIVATE Eigen3::Eigen)
 target_include_directories(grit_test_side_effect_plugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
-add_dependencies(grit_tests grit_test_side_effect_plugin)
+add_dependencies(grit_tests grit_test_side_effect_plugin grit_test_plugin)
 target_compile_definitions(grit_tests PRIVATE
-  GRIT_TEST_SIDE_EFFECT_PLUGIN_PATH="$<TARGET_FILE:grit_test_side_effect_plugin>")
-add_dependencies(grit_tests grit_test_plugin)
-target_compile_definitions(grit_tests PRIVATE GRIT_TEST_PLUGIN_PATH="$<TARGET_FILE:grit_test_plugin>")
+  GRIT_TEST_SIDE_EFFECT_PLUGIN_PATH="$<TARGET_FILE:grit_test_side_effect_plugin>"
+  GRIT_TEST_PLUGIN_PATH="$<TARGET_FILE:grit_test_plugin>")
 catch_discover_tests(grit_tests)
 
 # Scene-file tests: `grit test` runs each scene under tests/scenes and checks its expect block.
@@ -129,3 +145,7 @@ add_test(NAME tools.fuzz_bed_flips
 add_test(NAME tools.sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_test.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/sweep-test)
+# The granular engine alone: configured with Bullet, assimp, HDF5 and yaml-cpp unfindable.
+add_test(NAME build.granular_only
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/granular_only.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/granular-only)

@@ -3,7 +3,7 @@
 #include "core/Error.h"
 #include "core/Parallel.h"
 #include "core/Stop.h"
-#include "coupling/MeshWall.h"
+#include "granular/MeshWall.h"
 #include "io/Checkpoint.h"
 #include "io/H5.h"
 #include "io/OutputLock.h"

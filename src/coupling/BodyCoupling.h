@@ -2,7 +2,7 @@
 // general form of the wheel rig's exchange, for vehicles.
 #pragma once
 
-#include "coupling/MeshWall.h"
+#include "granular/MeshWall.h"
 #include "granular/World.h"
 #include "rigid/RigidWorld.h"
 

@@ -4,7 +4,7 @@
 
 #include "core/TriangleMesh.h"
 #include "coupling/BodyCoupling.h"
-#include "coupling/MeshWall.h"
+#include "granular/MeshWall.h"
 #include "coupling/WheelDriver.h"
 #include "granular/World.h"
 #include "rigid/RigidWorld.h"

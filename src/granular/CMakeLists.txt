@@ -1,5 +1,5 @@
 # The DEM engine. It must build and be tested without Bullet or assimp.
 add_library(grit_granular STATIC
   Material.cpp ClumpTemplate.cpp ParticleStore.cpp PluginSettings.cpp ContactModelRegistry.cpp
-  NeighborGrid.cpp ContactList.cpp Wall.cpp Integrator.cpp ActiveRegion.cpp World.cpp BedFill.cpp Gemm.cpp SurfaceMap.cpp)
+  NeighborGrid.cpp ContactList.cpp Wall.cpp Integrator.cpp ActiveRegion.cpp World.cpp MeshWall.cpp BedFill.cpp Gemm.cpp SurfaceMap.cpp)
 target_link_libraries(grit_granular PUBLIC grit_core ${CMAKE_DL_LIBS})

@@ -216,12 +216,11 @@ private:
     bool mWallOverflow = false;                 // a wall found more contacts than slots
     std::vector<Vec3> mReference;               // sphere positions at the last rebuild
     Real mDt = 0, mTime = 0, mSkin = 0, mRange = 0;
-    Real mSpringDt = 0;
+    Real mSpringDt = 0; ///< time the tangential springs advance over in ComputeForces, s: mDt, 0 in Prepare
     Real mMaxSpeed = 0; ///< m/s, the bound RequireFiniteState applies (0: none), fixed at step 0
     Real mEnergyStart = 0, mEnergyScale = 0; ///< J: the energy watch's reference, fixed at step 0
-    bool mWatching = false;
-    bool mSkinWarned = false; ///< the references are set (SetSpeedBound) ///< time
-                              ///< the tangential springs advance over in ComputeForces, s: mDt, 0 in Prepare
+    bool mWatching = false;                  ///< the watches' references are set (SetSpeedBound)
+    bool mSkinWarned = false;                ///< the skin warning has been given
     std::uint64_t mStep = 0;
     std::size_t mRebuilds = 0, mStepsSinceRebuild = 0;
     bool mDirty = true;

@@ -3,7 +3,7 @@
 #include "BuiltinDrivers.h"
 #include "BuiltinPlugins.h"
 #include "core/Error.h"
-#include "coupling/MeshWall.h"
+#include "granular/MeshWall.h"
 #include "rigid/MeshImport.h"
 
 #include <set>

@@ -3,7 +3,7 @@
 #include "BuiltinDrivers.h"
 #include "core/Error.h"
 #include "core/Log.h"
-#include "coupling/MeshWall.h"
+#include "granular/MeshWall.h"
 #include "rigid/MeshImport.h"
 #include "rigid/MeshMass.h"
 #include "scene/BedFactory.h"

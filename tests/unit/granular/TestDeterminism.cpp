@@ -1,7 +1,7 @@
 // The same scene gives bitwise identical state at any thread count.
 #include "Helpers.h"
 #include "core/Parallel.h"
-#include "coupling/MeshWall.h"
+#include "granular/MeshWall.h"
 #include "granular/BedFill.h"
 #include "granular/Gemm.h"
 

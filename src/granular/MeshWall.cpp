@@ -1,4 +1,4 @@
-#include "coupling/MeshWall.h"
+#include "granular/MeshWall.h"
 
 #include "core/Error.h"
 

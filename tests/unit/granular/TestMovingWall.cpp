@@ -1,7 +1,7 @@
 // A wall moving onto resting particles is seen in time: the neighbour lists are rebuilt when the
 // wall's motion and the particles' together use up the skin, not only when the particles move.
-#include "../granular/Helpers.h"
-#include "coupling/MeshWall.h"
+#include "Helpers.h"
+#include "granular/MeshWall.h"
 
 #include <catch2/catch.hpp>
 

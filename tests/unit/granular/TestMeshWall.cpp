@@ -1,7 +1,7 @@
 // Sphere-triangle contacts: a mesh surface must act exactly like the analytic surface it represents.
-#include "../granular/Helpers.h"
+#include "Helpers.h"
 #include "core/Random.h"
-#include "coupling/MeshWall.h"
+#include "granular/MeshWall.h"
 
 #include <catch2/catch.hpp>
 
