@@ -31,11 +31,10 @@ add_executable(grit_granular_tests
 target_include_directories(grit_granular_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_granular_tests PRIVATE grit_plugins Catch2::Catch2)
 target_compile_definitions(grit_granular_tests PRIVATE GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The test plugin resolves grit's symbols from the test executable, which exports them.
-add_library(grit_test_plugin MODULE plugins/LinearSpringPlugin.cpp)
-target_link_libraries(grit_test_plugin PRIVATE Eigen3::Eigen)
-target_include_directories(grit_test_plugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
-set_target_properties(grit_granular_tests PROPERTIES ENABLE_EXPORTS ON)
+# The example plugin (C, include/grit/Plugin.h only), built in the tree for the tests.
+add_library(grit_test_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/plugin_linear_spring/linear_spring.c)
+target_include_directories(grit_test_plugin PRIVATE ${PROJECT_SOURCE_DIR}/include)
+set_target_properties(grit_test_plugin PROPERTIES C_VISIBILITY_PRESET hidden)
 add_dependencies(grit_granular_tests grit_test_plugin)
 target_compile_definitions(grit_granular_tests PRIVATE GRIT_TEST_PLUGIN_PATH="$<TARGET_FILE:grit_test_plugin>")
 catch_discover_tests(grit_granular_tests)
@@ -66,15 +65,19 @@ target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_tests PRIVATE grit_app grit_plugins grit_driver_plugins grit_rigid grit_coupling Catch2::Catch2)
 target_compile_definitions(grit_tests PRIVATE GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GRIT_TEST_BED_DIR="${CMAKE_CURRENT_BINARY_DIR}/scene-tests/beds")
-set_target_properties(grit_tests PROPERTIES ENABLE_EXPORTS ON)
 add_library(grit_test_side_effect_plugin MODULE plugins/SideEffectPlugin.cpp)
-target_link_libraries(grit_test_side_effect_plugin PRIVATE Eigen3::Eigen)
-target_include_directories(grit_test_side_effect_plugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(grit_test_side_effect_plugin PRIVATE ${PROJECT_SOURCE_DIR}/include)
 add_dependencies(grit_tests grit_test_side_effect_plugin grit_test_plugin)
 target_compile_definitions(grit_tests PRIVATE
   GRIT_TEST_SIDE_EFFECT_PLUGIN_PATH="$<TARGET_FILE:grit_test_side_effect_plugin>"
   GRIT_TEST_PLUGIN_PATH="$<TARGET_FILE:grit_test_plugin>")
 catch_discover_tests(grit_tests)
+
+# The public API as a host uses it: <grit/grit.h> and libgrit.so, nothing private.
+add_executable(grit_api_tests main.cpp unit/api/TestSoil.cpp)
+target_link_libraries(grit_api_tests PRIVATE grit::grit Catch2::Catch2 OpenMP::OpenMP_CXX)
+target_compile_definitions(grit_api_tests PRIVATE GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(grit_api_tests)
 
 # Scene-file tests: `grit test` runs each scene under tests/scenes and checks its expect block.
 file(GLOB GRIT_SCENE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.yaml)
@@ -149,3 +152,7 @@ add_test(NAME tools.sweep
 add_test(NAME build.granular_only
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/granular_only.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/granular-only)
+# grit installed to a prefix and used from another CMake project (examples/host_wheel).
+add_test(NAME install.host_example
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/install-test)

@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace grit
@@ -31,6 +32,19 @@ void WheelUsage()
               "  traction (Eq. 16), vertical force, sinkage and actual slip. SI units.");
 }
 
+/// A file grit ships (meshes/...): under share/grit of an installed grit (the executable in bin/),
+/// else in the source tree of a build folder's grit (build/src/app/grit). No source path is
+/// compiled in, so an installed or moved grit finds its own.
+std::string ShippedFile(const std::string& relative)
+{
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
+    for (const auto& candidate :
+         {exe / ".." / "share" / "grit" / relative, exe / ".." / ".." / ".." / relative})
+        if (std::filesystem::exists(candidate, ec)) return candidate.lexically_normal().string();
+    return (exe / ".." / "share" / "grit" / relative).lexically_normal().string();
+}
+
 double Seconds(std::chrono::steady_clock::time_point t0)
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -39,7 +53,7 @@ double Seconds(std::chrono::steady_clock::time_point t0)
 
 int WheelMain(int argc, char** argv)
 {
-    std::string material = "1311", mesh = GRIT_SOURCE_DIR "/meshes/wheel_smooth.obj";
+    std::string material = "1311", mesh = ShippedFile("meshes/wheel_smooth.obj");
     Real slip = 0.2, omega = 0.36493, length = 1.0, duration = 1.5;
     int spheres = 1, threads = GetThreadCount();
     for (int a = 2; a < argc; ++a)

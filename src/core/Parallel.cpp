@@ -20,6 +20,16 @@ int GetThreadCount()
     return omp_get_max_threads();
 }
 
+ScopedThreadCount::ScopedThreadCount(int n) : mSaved(GetThreadCount())
+{
+    SetThreadCount(n);
+}
+
+ScopedThreadCount::~ScopedThreadCount()
+{
+    omp_set_num_threads(mSaved);
+}
+
 Real DeterministicSum(std::size_t n, const std::function<Real(std::size_t)>& f)
 {
     const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;

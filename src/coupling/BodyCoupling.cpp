@@ -7,7 +7,7 @@
 namespace grit
 {
 
-std::size_t BodyCoupling::Couple(BodyHandle b, const TriangleMesh& bodyMesh, MaterialId mat)
+std::size_t BodyCoupling::Couple(RigidBodyId b, const TriangleMesh& bodyMesh, MaterialId mat)
 {
     auto mesh = std::make_unique<MeshWall>(bodyMesh, mat);
     MeshWall* raw = mesh.get();

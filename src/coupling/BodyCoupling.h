@@ -24,12 +24,12 @@ public:
 
     /// Couples body b: `bodyMesh` (in the body frame, about its COM, m) becomes a wall of material
     /// `mat`. Returns the coupling index.
-    std::size_t Couple(BodyHandle b, const TriangleMesh& bodyMesh, MaterialId mat);
+    std::size_t Couple(RigidBodyId b, const TriangleMesh& bodyMesh, MaterialId mat);
     void BeginStep();
     void EndSoil();
 
     std::size_t Count() const { return mBodies.size(); }
-    BodyHandle Body(std::size_t k) const { return mBodies[k].body; }
+    RigidBodyId Body(std::size_t k) const { return mBodies[k].body; }
     std::size_t Wall(std::size_t k) const { return mBodies[k].wall; }
     const MeshWall& Mesh(std::size_t k) const { return *mBodies[k].mesh; }
     /// Soil force (N) and torque about the COM (N m) on coupled body k from the last soil step.
@@ -44,7 +44,7 @@ public:
 private:
     struct Coupled
     {
-        BodyHandle body;
+        RigidBodyId body;
         std::size_t wall;
         MeshWall* mesh;
         Vec3 force = Vec3::Zero(), torque = Vec3::Zero();

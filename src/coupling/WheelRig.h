@@ -59,7 +59,7 @@ public:
     /// the granular and rigid worlds save theirs separately.
     std::vector<Real> SaveState() const;
     void LoadState(const std::vector<Real>& state);
-    BodyHandle Wheel() const { return mWheel; }
+    RigidBodyId Wheel() const { return mWheel; }
 
 private:
     GranularWorld& mSoil;
@@ -67,7 +67,7 @@ private:
     WheelRigSettings mS;
     BodyCoupling mCoupling; // the wheel's mesh and soil loads (coupling 0)
     std::size_t mJoint = 0;
-    BodyHandle mCarriage = 0, mWheel = 0;
+    RigidBodyId mCarriage = 0, mWheel = 0;
     std::unique_ptr<WheelDriver> mDriver;
     Real mTime = 0, mCarriageX = 0;
     WheelMeasurements mLast;

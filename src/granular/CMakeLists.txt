@@ -3,3 +3,5 @@ add_library(grit_granular STATIC
   Material.cpp ClumpTemplate.cpp ParticleStore.cpp PluginSettings.cpp ContactModelRegistry.cpp
   NeighborGrid.cpp ContactList.cpp Wall.cpp Integrator.cpp ActiveRegion.cpp World.cpp MeshWall.cpp BedFill.cpp Gemm.cpp SurfaceMap.cpp)
 target_link_libraries(grit_granular PUBLIC grit_core ${CMAKE_DL_LIBS})
+# The plugin ABI's C header (include/grit/Plugin.h), which the registry implements.
+target_include_directories(grit_granular PRIVATE ${PROJECT_SOURCE_DIR}/include)

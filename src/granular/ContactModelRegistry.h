@@ -1,5 +1,5 @@
 // Registry of contact models by name: built-ins come from one checked-in table (plugins/), external
-// ones from shared libraries with a versioned extern "C" entry point.
+// ones from shared libraries with the versioned C entry of include/grit/Plugin.h.
 #pragma once
 
 #include "granular/ContactModel.h"
@@ -14,18 +14,15 @@
 namespace grit
 {
 
-/// ABI version an external plugin library must report; bump on any change to ContactModel or
-/// ContactBatch layout. 2: ContactBatch::springVelocity.
-constexpr int kPluginAbiVersion = 2;
-
 using ContactModelFactory = NamedRegistry<ContactModel>::Factory;
 
 class ContactModelRegistry : public NamedRegistry<ContactModel>
 {
 public:
     ContactModelRegistry() : NamedRegistry<ContactModel>("contact model") {}
-    /// Loads a shared library exporting `extern "C" int grit_register_plugins(int abi,
-    /// grit::ContactModelRegistry*)` which must return 0 after checking `abi == kPluginAbiVersion`.
+    /// Loads a shared library exporting `int grit_plugin_entry(const grit_plugin_host*)`
+    /// (include/grit/Plugin.h) and registers the contact models it registers. The library needs
+    /// none of grit's symbols: everything it gets is in the host table.
     void LoadLibrary(const std::string& path);
 };
 

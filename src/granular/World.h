@@ -63,6 +63,7 @@ public:
     const MaterialTable& Materials() const { return mMaterials; }
     TemplateId AddTemplate(const ClumpTemplate& t);
     const ClumpTemplate& Template(TemplateId id) const { return mTemplates.at(id); }
+    std::size_t TemplateCount() const { return mTemplates.size(); }
     /// Adds a clump (see ParticleStore::AddClump); density comes from the material. Returns its index.
     std::uint32_t AddClump(TemplateId tpl, const Vec3& x, const Quat& q = Quat::Identity(), Real scale = 1,
                            MaterialId mat = 0, const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero());

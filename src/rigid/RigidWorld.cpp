@@ -50,7 +50,7 @@ struct RigidWorld::Impl
     std::vector<JointDesc::Type> jointTypes;
     Real lastDt = 0;
 
-    btRigidBody& Body(BodyHandle b)
+    btRigidBody& Body(RigidBodyId b)
     {
         Require(b < bodies.size(), "rigid world: unknown body handle ", b);
         return *bodies[b];
@@ -67,7 +67,7 @@ struct RigidWorld::Impl
         jointTypes.push_back(type);
         return joints.size() - 1;
     }
-    const btRigidBody& Body(BodyHandle b) const
+    const btRigidBody& Body(RigidBodyId b) const
     {
         Require(b < bodies.size(), "rigid world: unknown body handle ", b);
         return *bodies[b];
@@ -92,7 +92,7 @@ RigidWorld::~RigidWorld()
         mImpl->world.removeRigidBody(b.get());
 }
 
-BodyHandle RigidWorld::AddBody(const RigidBodyDesc& d)
+RigidBodyId RigidWorld::AddBody(const RigidBodyDesc& d)
 {
     Require(d.position.allFinite() && d.velocity.allFinite() && d.angularVelocity.allFinite(),
             "rigid body: position and velocities must be finite");
@@ -162,10 +162,10 @@ BodyHandle RigidWorld::AddBody(const RigidBodyDesc& d)
     mImpl->bodies.push_back(std::move(body));
     mImpl->force.push_back(Vec3::Zero());
     mImpl->torque.push_back(Vec3::Zero());
-    return BodyHandle(mImpl->bodies.size() - 1);
+    return RigidBodyId(mImpl->bodies.size() - 1);
 }
 
-void RigidWorld::SetExternalWrench(BodyHandle b, const Vec3& f, const Vec3& t)
+void RigidWorld::SetExternalWrench(RigidBodyId b, const Vec3& f, const Vec3& t)
 {
     mImpl->Body(b);
     Require(f.allFinite() && t.allFinite(), "rigid body ", b, ": external wrench must be finite");
@@ -173,7 +173,7 @@ void RigidWorld::SetExternalWrench(BodyHandle b, const Vec3& f, const Vec3& t)
     mImpl->torque[b] = t;
 }
 
-void RigidWorld::AddExternalWrench(BodyHandle b, const Vec3& f, const Vec3& t)
+void RigidWorld::AddExternalWrench(RigidBodyId b, const Vec3& f, const Vec3& t)
 {
     mImpl->Body(b);
     Require(f.allFinite() && t.allFinite(), "rigid body ", b, ": external wrench must be finite");
@@ -181,7 +181,7 @@ void RigidWorld::AddExternalWrench(BodyHandle b, const Vec3& f, const Vec3& t)
     mImpl->torque[b] += t;
 }
 
-void RigidWorld::SetKinematicState(BodyHandle b, const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w)
+void RigidWorld::SetKinematicState(RigidBodyId b, const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w)
 {
     btRigidBody& body = mImpl->Body(b);
     Require(body.isKinematicObject(), "rigid body ", b, ": SetKinematicState needs a kinematic body");
@@ -215,23 +215,23 @@ void RigidWorld::Step(Real dt)
     mImpl->lastDt = dt;
 }
 
-Vec3 RigidWorld::Position(BodyHandle b) const
+Vec3 RigidWorld::Position(RigidBodyId b) const
 {
     return FromBt(mImpl->Body(b).getCenterOfMassPosition()) + mOrigin;
 }
-Quat RigidWorld::Orientation(BodyHandle b) const
+Quat RigidWorld::Orientation(RigidBodyId b) const
 {
     return FromBt(mImpl->Body(b).getOrientation());
 }
-Vec3 RigidWorld::Velocity(BodyHandle b) const
+Vec3 RigidWorld::Velocity(RigidBodyId b) const
 {
     return FromBt(mImpl->Body(b).getLinearVelocity());
 }
-Vec3 RigidWorld::AngularVelocity(BodyHandle b) const
+Vec3 RigidWorld::AngularVelocity(RigidBodyId b) const
 {
     return FromBt(mImpl->Body(b).getAngularVelocity());
 }
-Real RigidWorld::Mass(BodyHandle b) const
+Real RigidWorld::Mass(RigidBodyId b) const
 {
     const btScalar im = mImpl->Body(b).getInvMass();
     return im > 0 ? 1.0 / im : 0.0;
@@ -328,7 +328,7 @@ void RigidWorld::LoadState(const std::vector<Real>& state)
     }
 }
 
-BodyHandle RigidWorld::AddStaticMesh(const TriangleMesh& mesh, Real friction)
+RigidBodyId RigidWorld::AddStaticMesh(const TriangleMesh& mesh, Real friction)
 {
     Require(!mesh.triangles.empty(), "static mesh: no triangles");
     Require(std::isfinite(friction) && friction >= 0, "static mesh: friction must be >= 0");
@@ -351,7 +351,7 @@ BodyHandle RigidWorld::AddStaticMesh(const TriangleMesh& mesh, Real friction)
     mImpl->bodies.push_back(std::move(body));
     mImpl->force.push_back(Vec3::Zero());
     mImpl->torque.push_back(Vec3::Zero());
-    return BodyHandle(mImpl->bodies.size() - 1);
+    return RigidBodyId(mImpl->bodies.size() - 1);
 }
 
 std::size_t RigidWorld::AddJoint(const JointDesc& d)
@@ -434,7 +434,7 @@ Real RigidWorld::JointTranslation(std::size_t joint) const
     return Real(j.getRelativePivotPosition(1));
 }
 
-Vec3 RigidWorld::ContactForce(BodyHandle b) const
+Vec3 RigidWorld::ContactForce(RigidBodyId b) const
 {
     const btRigidBody& body = mImpl->Body(b);
     Vec3 f = Vec3::Zero();
@@ -459,7 +459,7 @@ Vec3 RigidWorld::ContactForce(BodyHandle b) const
     return f;
 }
 
-std::size_t RigidWorld::AddWheelJoint(BodyHandle carriage, BodyHandle wheel, Real omega, Real maxTorque)
+std::size_t RigidWorld::AddWheelJoint(RigidBodyId carriage, RigidBodyId wheel, Real omega, Real maxTorque)
 {
     btRigidBody& a = mImpl->Body(carriage);
     btRigidBody& b = mImpl->Body(wheel);

@@ -12,7 +12,7 @@ namespace grit
 {
 
 /// Handle of a body in a RigidWorld.
-using BodyHandle = std::uint32_t;
+using RigidBodyId = std::uint32_t;
 
 /// How a body moves.
 enum class BodyMotion
@@ -67,7 +67,7 @@ struct JointDesc
         Fixed
     };
     Type type = Type::Revolute;
-    BodyHandle a = 0, b = 0;
+    RigidBodyId a = 0, b = 0;
     Vec3 anchor = Vec3::Zero(), axis = Vec3::UnitY();
     bool motor = false;      ///< revolute: a velocity motor
     Real motorSpeed = 0;     ///< rad/s of b relative to a, right-handed about the axis
@@ -91,30 +91,30 @@ public:
     RigidWorld(const RigidWorld&) = delete;
     RigidWorld& operator=(const RigidWorld&) = delete;
 
-    BodyHandle AddBody(const RigidBodyDesc& desc);
+    RigidBodyId AddBody(const RigidBodyDesc& desc);
     /// Force (N) through the COM and torque (N m, world) applied during the next Step only.
-    void SetExternalWrench(BodyHandle b, const Vec3& force, const Vec3& torque);
+    void SetExternalWrench(RigidBodyId b, const Vec3& force, const Vec3& torque);
     /// Adds to the wrench set for the next Step (several sources on one body).
-    void AddExternalWrench(BodyHandle b, const Vec3& force, const Vec3& torque);
+    void AddExternalWrench(RigidBodyId b, const Vec3& force, const Vec3& torque);
     /// World direction of a joint's axis now (unit).
     Vec3 JointAxis(std::size_t joint) const;
     /// Places a kinematic body (position m, orientation, velocities m/s and rad/s) for the next Step.
-    void SetKinematicState(BodyHandle b, const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w);
+    void SetKinematicState(RigidBodyId b, const Vec3& x, const Quat& q, const Vec3& v, const Vec3& w);
     /// Advances by dt (s) in one Bullet substep.
     void Step(Real dt);
 
-    Vec3 Position(BodyHandle b) const;
-    Quat Orientation(BodyHandle b) const;
-    Vec3 Velocity(BodyHandle b) const;
-    Vec3 AngularVelocity(BodyHandle b) const;
-    Real Mass(BodyHandle b) const;
+    Vec3 Position(RigidBodyId b) const;
+    Quat Orientation(RigidBodyId b) const;
+    Vec3 Velocity(RigidBodyId b) const;
+    Vec3 AngularVelocity(RigidBodyId b) const;
+    Real Mass(RigidBodyId b) const;
     std::size_t BodyCount() const;
     /// The point Bullet's coordinates are measured from (m, world).
     const Vec3& Origin() const { return mOrigin; }
 
     /// A static triangle mesh (the rigid ground: a plane, a ramp, a step) that shaped bodies touch
     /// through Bullet's contacts, with Coulomb coefficient `friction`. Returns its body handle.
-    BodyHandle AddStaticMesh(const TriangleMesh& mesh, Real friction);
+    RigidBodyId AddStaticMesh(const TriangleMesh& mesh, Real friction);
     /// Adds a joint (see JointDesc); returns its index.
     std::size_t AddJoint(const JointDesc& desc);
     /// Revolute joints: motor target speed (rad/s, b relative to a about the axis) and torque limit
@@ -127,12 +127,12 @@ public:
     /// Prismatic: displacement of b along the axis from where it was added, m.
     Real JointTranslation(std::size_t joint) const;
     /// Sum of the contact forces (N, world) Bullet's contacts applied to body b in the last Step.
-    Vec3 ContactForce(BodyHandle b) const;
+    Vec3 ContactForce(RigidBodyId b) const;
 
     /// Joins `wheel` to `carriage` by a vertical slider (z free, or driven when `drivenSlider`) and a
     /// revolute joint about the carriage's y axis driven at `omega` (rad/s) by a motor of at most
     /// `maxTorque` (N m). All other relative motion is locked. Returns the joint index.
-    std::size_t AddWheelJoint(BodyHandle carriage, BodyHandle wheel, Real omega, Real maxTorque);
+    std::size_t AddWheelJoint(RigidBodyId carriage, RigidBodyId wheel, Real omega, Real maxTorque);
     /// Sets the wheel joint's motor speed (rad/s).
     void SetWheelSpeed(std::size_t joint, Real omega);
     /// Drives the slider: target relative z velocity (m/s, negative lowers the wheel) with at most

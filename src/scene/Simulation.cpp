@@ -197,14 +197,14 @@ void Simulation::BuildBodies()
         mBodies.push_back(mRigid->AddBody(d));
     }
     // Body names were checked when the scene was read.
-    auto handle = [&](const std::string& name) -> BodyHandle
+    auto handle = [&](const std::string& name) -> RigidBodyId
     {
         for (std::size_t k = 0; k < sc.bodies.size(); ++k)
             if (sc.bodies[k].name == name) return mBodies[k];
         Fail(sc.file, ": joints: no body '", name, "'");
     };
     const JointDriverRegistry drivers = MakeBuiltinJointDriverRegistry();
-    std::optional<BodyHandle> world; // one static body shared by every joint that names "world"
+    std::optional<RigidBodyId> world; // one static body shared by every joint that names "world"
     for (const JointSpec& j : sc.joints)
     {
         JointDesc d;
@@ -284,7 +284,7 @@ void Simulation::SampleBodies(std::vector<Real>& row) const
     const Vec3 up = -mScene.gravity.normalized();
     for (std::size_t k = 0; k < mBodies.size(); ++k)
     {
-        const BodyHandle b = mBodies[k];
+        const RigidBodyId b = mBodies[k];
         const Vec3 x = mRigid->Position(b), v = mRigid->Velocity(b), w = mRigid->AngularVelocity(b);
         const Quat q = mRigid->Orientation(b);
         row.insert(row.end(), {x.x(), x.y(), x.z(), q.w(), q.x(), q.y(), q.z(), v.x(), v.y(), v.z(), w.x(),
@@ -357,7 +357,7 @@ void Simulation::RequireFiniteState() const
 {
     mSoil->RequireFiniteState();
     if (!mRigid) return;
-    auto check = [&](BodyHandle b, const std::string& what)
+    auto check = [&](RigidBodyId b, const std::string& what)
     {
         const Vec3 x = mRigid->Position(b), v = mRigid->Velocity(b), w = mRigid->AngularVelocity(b);
         if (x.allFinite() && v.allFinite() && w.allFinite() && mRigid->Orientation(b).coeffs().allFinite())
@@ -401,7 +401,7 @@ void Simulation::Sample(std::vector<Real>& row) const
     if (mCoupling) SampleBodies(row);
     if (mRig)
     {
-        const BodyHandle b = mRig->Wheel();
+        const RigidBodyId b = mRig->Wheel();
         const Vec3 x = mRigid->Position(b), v = mRigid->Velocity(b), w = mRigid->AngularVelocity(b);
         const Quat q = mRigid->Orientation(b);
         row.insert(row.end(), {x.x(), x.y(), x.z(), q.w(), q.x(), q.y(), q.z(), v.x(), v.y(), v.z(), w.x(),

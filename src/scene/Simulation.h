@@ -78,12 +78,12 @@ private:
     std::vector<std::string> mColumns;
     // Vehicle scenes: bodies, their meshes, joints and drivers, and the soil coupling.
     std::unique_ptr<BodyCoupling> mCoupling;
-    std::vector<BodyHandle> mBodies;
+    std::vector<RigidBodyId> mBodies;
     std::vector<TriangleMesh> mBodyMeshes;
     std::vector<int> mCoupled; // per body: coupling index or -1
     std::vector<std::size_t> mJoints;
     std::vector<std::unique_ptr<JointDriver>> mJointDrivers; // per joint (null: undriven)
-    std::vector<BodyHandle> mJointA, mJointB;
+    std::vector<RigidBodyId> mJointA, mJointB;
     Real mSurface = 0, mRayleigh = 0;
     std::optional<TrackSurface> mTrack;
     // Vehicle scenes on a bed: the bed's surface as placed, for each body's local sinkage, read as

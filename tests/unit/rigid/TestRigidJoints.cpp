@@ -30,11 +30,11 @@ TEST_CASE("A revolute motor holds its speed under a load torque and reports that
     const Real dt = GENERATE(1e-3, 1e-4);
     const Real omega = 2.0, load = 100.0; // rad/s, N m
     RigidWorld w(Vec3(0, 0, -9.81));
-    const BodyHandle base = w.AddBody(StaticBase());
+    const RigidBodyId base = w.AddBody(StaticBase());
     RigidBodyDesc fly;
     fly.mass = 20;
     fly.inertia = Vec3(0.5, 1.0, 0.5);
-    const BodyHandle wheel = w.AddBody(fly);
+    const RigidBodyId wheel = w.AddBody(fly);
     JointDesc j;
     j.type = JointDesc::Type::Revolute;
     j.a = base;
@@ -61,11 +61,11 @@ TEST_CASE("A sprung prismatic joint deflects by load / stiffness", "[rigid][join
     const Real dt = GENERATE(1e-3, 2e-4);
     const Real M = 50, k = 2e4, c = 600, g = 9.81; // kg, N/m, N s/m (about 0.3 of critical)
     RigidWorld w(Vec3(0, 0, -g));
-    const BodyHandle base = w.AddBody(StaticBase());
+    const RigidBodyId base = w.AddBody(StaticBase());
     RigidBodyDesc body;
     body.mass = M;
     body.inertia = Vec3(1, 1, 1);
-    const BodyHandle b = w.AddBody(body);
+    const RigidBodyId b = w.AddBody(body);
     JointDesc j;
     j.type = JointDesc::Type::Prismatic;
     j.a = base;
@@ -98,8 +98,8 @@ TEST_CASE("A four-wheel vehicle rests on rigid ground in static equilibrium thro
     chassis.position = Vec3(0, 0, z + 0.05);
     chassis.shape.type = CollisionShape::Type::Box;
     chassis.shape.halfExtents = Vec3(0.6, 0.25, 0.03);
-    const BodyHandle c = w.AddBody(chassis);
-    std::vector<BodyHandle> wheels;
+    const RigidBodyId c = w.AddBody(chassis);
+    std::vector<RigidBodyId> wheels;
     for (const Real x : {xf, xr})
         for (const Real y : {-yw, yw})
         {
@@ -120,7 +120,7 @@ TEST_CASE("A four-wheel vehicle rests on rigid ground in static equilibrium thro
             ud.mass = Mu;
             ud.inertia = Vec3(1e-3, 1e-3, 1e-3);
             ud.position = wd.position;
-            const BodyHandle upright = w.AddBody(ud);
+            const RigidBodyId upright = w.AddBody(ud);
             JointDesc s;
             s.type = JointDesc::Type::Prismatic;
             s.a = c;

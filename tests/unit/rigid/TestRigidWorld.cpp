@@ -23,7 +23,7 @@ TEST_CASE("A free body falls at g; a wrench accelerates it by F/m", "[rigid]")
 {
     const Real dt = GENERATE(1e-4, 1e-3);
     RigidWorld w(Vec3(0, 0, -9.81));
-    const BodyHandle b = w.AddBody(Wheel(Vec3(0, 0, 1)));
+    const RigidBodyId b = w.AddBody(Wheel(Vec3(0, 0, 1)));
     const int n = int(0.5 / dt);
     for (int k = 0; k < n; ++k)
         w.Step(dt);
@@ -46,8 +46,8 @@ TEST_CASE("Wheel rig: slider free in z, locked in x and y to the moving carriage
     RigidBodyDesc c;
     c.motion = BodyMotion::Kinematic;
     c.position = Vec3(-1.3, 0, 0.5);
-    const BodyHandle carriage = w.AddBody(c);
-    const BodyHandle wheel = w.AddBody(Wheel(Vec3(-1.3, 0, 0.5)));
+    const RigidBodyId carriage = w.AddBody(c);
+    const RigidBodyId wheel = w.AddBody(Wheel(Vec3(-1.3, 0, 0.5)));
     const std::size_t j = w.AddWheelJoint(carriage, wheel, omega, 1e5);
     const int n = int(0.4 / dt);
     for (int k = 1; k <= n; ++k)
@@ -82,7 +82,7 @@ TEST_CASE("The driven axle turns through many revolutions without the joint brea
     RigidWorld w(Vec3(0, 0, -9.81));
     RigidBodyDesc c;
     c.motion = BodyMotion::Kinematic;
-    const BodyHandle carriage = w.AddBody(c), wheel = w.AddBody(Wheel(Vec3::Zero()));
+    const RigidBodyId carriage = w.AddBody(c), wheel = w.AddBody(Wheel(Vec3::Zero()));
     const std::size_t j = w.AddWheelJoint(carriage, wheel, omega, 1e5);
     w.SetSliderDrive(j, 0.0, 1e5); // hold the height: only the axle moves
     const int n = int(3.0 / dt);   // 15 rad, more than two revolutions
@@ -120,7 +120,7 @@ TEST_CASE(
         RigidWorld w(Vec3::Zero(), near ? Vec3(0, 0, 0.54) : Vec3::Zero());
         RigidBodyDesc d = Wheel(start);
         d.velocity = Vec3(0, 0, v);
-        const BodyHandle b = w.AddBody(d);
+        const RigidBodyId b = w.AddBody(d);
         const Real z0 = w.Position(b).z(); // the start as Bullet holds it (rounded to a float)
         for (int k = 0; k < n; ++k)
             w.Step(dt);
