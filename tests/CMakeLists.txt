@@ -52,6 +52,7 @@ add_executable(grit_tests
   unit/rigid/TestRigidJoints.cpp
   unit/coupling/TestWheelRig.cpp
   unit/coupling/TestJointDrivers.cpp
+  unit/coupling/TestCoupledStepper.cpp
   unit/scene/TestSceneErrors.cpp
   unit/scene/TestSceneRoundTrip.cpp
   unit/scene/TestBedFactory.cpp

@@ -40,7 +40,7 @@ class BedScatter:
     It is taken in the quantity's units, not in proportion to the mean: over three beds, net traction
     scattered by 22.6 N at slip 0 (mean -47 N), 19.5 N at 0.2 and 4.5 N at 0.548 (1311, 1706), where
     a floor in proportion to the mean, measured at 0.2, gave 3.9 N at slip 0 and vanished where net
-    traction crosses zero (docs/notes.md). At a slip repeated on several
+    traction crosses zero (docs/decisions/0011-study-statistics.md). At a slip repeated on several
     materials the largest stands for all of them: three seeds give a standard deviation known only to
     within about a factor of two. Between repeated slips it is interpolated linearly in slip, and
     beyond them held at the nearest one's."""

@@ -2,7 +2,7 @@
 # 980.33 N, free to sink), the same box width (48 cm), particles, materials and time step, but a
 # 1.2 m long bin with about 27 cm of soil (5 layers), and the wheel's travel from x = -0.4 m averaged over
 # -0.25 ... +0.25 m. The run stops at the window's end: nothing after it enters a result (a run on to
-# +0.4 m gave bitwise the same window means, 18 % more steps; docs/notes.md, seventh session). Whether its means match the full rig's within 5 % is what the convergence study
+# +0.4 m gave bitwise the same window means and took 18 % more steps). Whether its means match the full rig's within 5 % is what the convergence study
 # in docs/validation.md has to show; until it does, treat its numbers as the reduced rig's only.
 #
 #   tools/sweep scenes/reduced/rig.yaml --materials 1311,1706 -j 2 -o out/convergence/base

@@ -5,6 +5,8 @@
 #include "ApiGuard.h"
 #include "BuiltinPlugins.h"
 #include "core/Parallel.h"
+#include "coupling/BodyCoupling.h"
+#include "coupling/CoupledStepper.h"
 #include "granular/MeshWall.h"
 #include "granular/World.h"
 #include "scene/BedFactory.h"
@@ -45,25 +47,65 @@ std::uint32_t NextSoilId()
 
 } // namespace
 
+/// A host program's bodies as the coupled step's rigid bodies: states the host sets, moved on at
+/// their velocities over a rigid step, the soil's wrench kept for the host to read.
+class HostBodies : public RigidBodies
+{
+public:
+    struct Body
+    {
+        Vec3 x = Vec3::Zero(), v = Vec3::Zero(), w = Vec3::Zero();
+        Quat q = Quat::Identity();
+        Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    };
+    std::vector<Body> bodies;
+
+    Vec3 Position(RigidBodyId b) const override { return bodies[b].x; }
+    Quat Orientation(RigidBodyId b) const override { return bodies[b].q; }
+    Vec3 Velocity(RigidBodyId b) const override { return bodies[b].v; }
+    Vec3 AngularVelocity(RigidBodyId b) const override { return bodies[b].w; }
+    void SetExternalWrench(RigidBodyId b, const Vec3& force, const Vec3& torque) override
+    {
+        bodies[b].force = force;
+        bodies[b].torque = torque;
+    }
+    void Advance(Real dt) override
+    {
+        for (Body& b : bodies)
+        {
+            b.x += b.v * dt;
+            const Real angle = b.w.norm() * dt;
+            if (angle > 0) b.q = (Quat(Eigen::AngleAxis<Real>(angle, b.w.normalized())) * b.q).normalized();
+        }
+    }
+};
+
 struct Soil::Impl
 {
     struct Body
     {
-        std::size_t wall = 0;
-        MeshWall* mesh = nullptr;
+        std::size_t coupling = 0; // index in the BodyCoupling and in HostBodies
         std::uint32_t generation = 0;
         bool alive = true;
-        BodyState state;
-        Wrench wrench;
     };
 
     std::uint32_t id = NextSoilId();
     SoilSettings settings;
     std::unique_ptr<GranularWorld> world;
+    // The one coupled stepper (coupling/CoupledStepper.h) over the host's bodies.
+    HostBodies host;
+    std::unique_ptr<BodyCoupling> coupling;
+    std::unique_ptr<CoupledStepper> stepper;
     std::vector<std::size_t> planes; // wall index per WallHandle
     std::vector<Body> bodies;
     bool started = false;
 
+    void Attach(std::unique_ptr<GranularWorld> w)
+    {
+        world = std::move(w);
+        coupling = std::make_unique<BodyCoupling>(*world, host);
+        stepper = std::make_unique<CoupledStepper>(*world, &host, coupling.get());
+    }
     template <typename Tag>
     std::uint32_t Check(const Handle<Tag>& h, std::size_t count, const char* what) const
     {
@@ -76,12 +118,12 @@ struct Soil::Impl
             Fail("grit::Soil: ", what, " handle ", h.index, " out of range (", count, " exist)");
         return h.index;
     }
-    Body& CheckBody(const BodyHandle& b)
+    HostBodies::Body& CheckBody(const BodyHandle& b)
     {
-        Body& body = bodies[Check(b, bodies.size(), "body")];
+        const Body& body = bodies[Check(b, bodies.size(), "body")];
         if (!body.alive || body.generation != b.generation)
             Fail("grit::Soil: body handle ", b.index, " refers to a removed body");
-        return body;
+        return host.bodies[body.coupling];
     }
     template <typename H> H Make(std::size_t index, std::uint32_t generation = 0) const
     {
@@ -105,51 +147,15 @@ struct Soil::Impl
         }
         started = true;
     }
-    /// Places every body at its state moved on by `t` s at its velocities.
-    void PlaceBodies(Real t)
-    {
-        for (Body& b : bodies)
-        {
-            if (!b.alive) continue;
-            const Vec3 v = In(b.state.velocity), w = In(b.state.angularVelocity);
-            Quat q = In(b.state.orientation);
-            const Real angle = w.norm() * t;
-            if (angle > 0) q = Quat(Eigen::AngleAxis<Real>(angle, w.normalized())) * q;
-            b.mesh->SetPose(In(b.state.position) + v * t, q, v, w);
-        }
-    }
+    /// One coupled step of `steps` soil steps: the bodies move on at their velocities, and their
+    /// wrenches are the averages over the soil steps.
     void Run(std::size_t steps)
     {
         Require(steps >= 1, "grit::Soil: at least one step");
         ScopedThreadCount threads(settings.threads);
         Start();
-        std::vector<Vec3> force(bodies.size(), Vec3::Zero()), torque(bodies.size(), Vec3::Zero());
-        const Real dt = world->TimeStep();
-        for (std::size_t k = 0; k < steps; ++k)
-        {
-            PlaceBodies(Real(k) * dt);
-            world->Step(1);
-            for (std::size_t i = 0; i < bodies.size(); ++i)
-            {
-                if (!bodies[i].alive) continue;
-                Vec3 f, m;
-                world->WallWrench(bodies[i].wall, bodies[i].mesh->Position(), f, m);
-                force[i] += f;
-                torque[i] += m;
-            }
-        }
-        for (std::size_t i = 0; i < bodies.size(); ++i)
-        {
-            Body& b = bodies[i];
-            if (!b.alive) continue;
-            b.wrench = {Out(force[i] / Real(steps)), Out(torque[i] / Real(steps))};
-            // The state the bodies reached, as the host would set it for a body that kept moving.
-            b.state.position = Out(b.mesh->Position() + In(b.state.velocity) * dt);
-            const Vec3 w = In(b.state.angularVelocity);
-            Quat q = b.mesh->Orientation();
-            if (w.norm() * dt > 0) q = Quat(Eigen::AngleAxis<Real>(w.norm() * dt, w.normalized())) * q;
-            b.state.orientation = Out(q.normalized());
-        }
+        stepper->SetSubsteps(steps);
+        stepper->Step();
     }
 };
 
@@ -168,7 +174,7 @@ Soil::Soil(const SoilSettings& settings) : mImpl(std::make_unique<Impl>())
             mImpl->settings = settings;
             WorldSettings w;
             w.gravity = In(settings.gravity);
-            mImpl->world = std::make_unique<GranularWorld>(w);
+            mImpl->Attach(std::make_unique<GranularWorld>(w));
             ContactModelRegistry registry = MakeBuiltinRegistry();
             if (!settings.pluginLibrary.empty()) registry.LoadLibrary(settings.pluginLibrary);
             std::map<std::string, std::string> values(settings.contactSettings.begin(),
@@ -188,7 +194,7 @@ Soil Soil::FromScene(const std::string& path, const std::vector<std::string>& ov
             if (scene.bed) bed = std::make_unique<SavedBed>(ObtainBed(scene));
             Soil soil;
             Impl& s = *soil.mImpl;
-            s.world = MakeSoil(scene, bed.get());
+            s.Attach(MakeSoil(scene, bed.get()));
             AddSceneWalls(scene, *s.world);
             // The bin's walls, as a scene run has them (Simulation).
             if (scene.bed)
@@ -311,12 +317,11 @@ BodyHandle Soil::AddBody(const Mesh& surface, MaterialHandle m)
                 mesh.triangles.push_back(t);
             }
             Require(!mesh.triangles.empty(), "grit::Soil::AddBody: the surface has no triangles");
-            auto wall = std::make_unique<MeshWall>(std::move(mesh), mat);
-            Impl::Body b;
-            b.mesh = wall.get();
-            b.wall = w.AddWall(std::move(wall));
-            mImpl->bodies.push_back(b);
-            return mImpl->Make<BodyHandle>(mImpl->bodies.size() - 1);
+            Impl& s = *mImpl;
+            const RigidBodyId id = RigidBodyId(s.host.bodies.size());
+            s.host.bodies.emplace_back();
+            s.bodies.push_back({s.coupling->Couple(id, mesh, mat), 0, true});
+            return s.Make<BodyHandle>(s.bodies.size() - 1);
         });
 }
 
@@ -325,8 +330,9 @@ void Soil::RemoveBody(BodyHandle b)
     Guard(
         [&]
         {
-            Impl::Body& body = mImpl->CheckBody(b);
-            mImpl->world->RemoveWall(body.wall);
+            mImpl->CheckBody(b);
+            Impl::Body& body = mImpl->bodies[b.index];
+            mImpl->world->RemoveWall(mImpl->coupling->Wall(body.coupling));
             body.alive = false;
             ++body.generation;
         });
@@ -337,24 +343,37 @@ void Soil::SetBodyState(BodyHandle b, const BodyState& s)
     Guard(
         [&]
         {
-            Impl::Body& body = mImpl->CheckBody(b);
+            HostBodies::Body& body = mImpl->CheckBody(b);
             const Quat q = In(s.orientation);
             Require(std::abs(q.norm() - 1) < 1e-6, "grit::Soil::SetBodyState: orientation norm ", q.norm(),
                     ", expected a unit quaternion");
             for (const Vector3* v : {&s.position, &s.velocity, &s.angularVelocity})
                 Require(In(*v).allFinite(), "grit::Soil::SetBodyState: a position or velocity is not finite");
-            body.state = s;
+            body.x = In(s.position);
+            body.q = q;
+            body.v = In(s.velocity);
+            body.w = In(s.angularVelocity);
         });
 }
 
 BodyState Soil::GetBodyState(BodyHandle b) const
 {
-    return Guard([&] { return mImpl->CheckBody(b).state; });
+    return Guard(
+        [&]
+        {
+            const HostBodies::Body& body = mImpl->CheckBody(b);
+            return BodyState{Out(body.x), Out(body.q), Out(body.v), Out(body.w)};
+        });
 }
 
 Wrench Soil::BodyWrench(BodyHandle b) const
 {
-    return Guard([&] { return mImpl->CheckBody(b).wrench; });
+    return Guard(
+        [&]
+        {
+            const HostBodies::Body& body = mImpl->CheckBody(b);
+            return Wrench{Out(body.force), Out(body.torque)};
+        });
 }
 
 void Soil::Advance(double duration)

@@ -18,18 +18,51 @@ std::size_t BodyCoupling::Couple(RigidBodyId b, const TriangleMesh& bodyMesh, Ma
     return mBodies.size() - 1;
 }
 
-void BodyCoupling::BeginStep()
-{
-    for (auto& c : mBodies)
-        c.mesh->SetPose(mRigid.Position(c.body), mRigid.Orientation(c.body), mRigid.Velocity(c.body),
-                        mRigid.AngularVelocity(c.body));
-}
-
-void BodyCoupling::EndSoil()
+void BodyCoupling::PlaceMeshes(Real ahead)
 {
     for (auto& c : mBodies)
     {
-        mSoil.WallWrench(c.wall, mRigid.Position(c.body), c.force, c.torque);
+        const Vec3 x = mRigid.Position(c.body), v = mRigid.Velocity(c.body),
+                   w = mRigid.AngularVelocity(c.body);
+        const Quat q = mRigid.Orientation(c.body);
+        if (ahead == 0)
+        {
+            c.mesh->SetPose(x, q, v, w);
+            continue;
+        }
+        // Rigid motion at constant velocities over `ahead`: what the rigid step will do, to first
+        // order, while the soil takes its substeps.
+        const Real angle = w.norm() * ahead;
+        const Quat turned = angle > 0 ? Quat(Eigen::AngleAxis<Real>(angle, w.normalized())) * q : q;
+        c.mesh->SetPose(x + v * ahead, turned, v, w);
+    }
+}
+
+void BodyCoupling::AccumulateSoil(std::size_t k)
+{
+    for (auto& c : mBodies)
+    {
+        if (k == 0)
+        {
+            mSoil.WallWrench(c.wall, c.mesh->Position(), c.force, c.torque);
+            continue;
+        }
+        Vec3 f, t;
+        mSoil.WallWrench(c.wall, c.mesh->Position(), f, t);
+        c.force += f;
+        c.torque += t;
+    }
+}
+
+void BodyCoupling::HoldAverage(std::size_t substeps)
+{
+    for (auto& c : mBodies)
+    {
+        if (substeps > 1)
+        {
+            c.force /= Real(substeps);
+            c.torque /= Real(substeps);
+        }
         mRigid.SetExternalWrench(c.body, c.force, c.torque);
     }
 }

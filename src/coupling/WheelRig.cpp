@@ -9,8 +9,10 @@ namespace grit
 
 WheelRig::WheelRig(GranularWorld& soil, RigidWorld& rigid, const TriangleMesh& wheelMesh, MaterialId mat,
                    const WheelRigSettings& s, std::unique_ptr<WheelDriver> driver)
-    : mSoil(soil), mRigid(rigid), mS(s), mCoupling(soil, rigid), mDriver(std::move(driver))
+    : mSoil(soil), mRigid(rigid), mS(s), mBullet(rigid), mCoupling(soil, mBullet),
+      mStepper(soil, &mBullet, &mCoupling), mDriver(std::move(driver))
 {
+    mStepper.AddListener(this);
     Require(s.radius > 0 && s.width > 0 && s.mass > 0, "wheel rig: radius, width and mass must be positive");
     Require(mDriver != nullptr, "wheel rig: a driver is required");
     Require(soil.TimeStep() > 0, "wheel rig: set the granular time step first");
@@ -59,34 +61,31 @@ void WheelRig::LoadState(const std::vector<Real>& s)
     mDriver->LoadState(std::vector<Real>(s.begin() + kFixed, s.end()));
 }
 
-void WheelRig::Step()
+void WheelRig::OnRigidStep(Real t, Real dt)
 {
-    const Real dt = mSoil.TimeStep();
-    mCoupling.BeginStep();
-    mSoil.Step(1);
-    mCoupling.EndSoil();
-    const Vec3 centre = mRigid.Position(mWheel);
-    const Vec3 &F = mCoupling.Force(0), &T = mCoupling.Torque(0);
-
+    mCentre = mRigid.Position(mWheel);
     // The driver commands the step that ends at t + dt.
-    const WheelCommand cmd = mDriver->Command({mTime, centre.z(), mS.radius});
-    mTime += dt;
+    const WheelCommand cmd = mDriver->Command({t, mCentre.z(), mS.radius});
+    mTime = t + dt;
     mCarriageX += cmd.carriageSpeed * dt;
     const Vec3 carriage(mCarriageX, mS.start.y(), mS.start.z());
     mRigid.SetKinematicState(mCarriage, carriage, Quat::Identity(), Vec3(cmd.carriageSpeed, 0, 0),
                              Vec3::Zero());
     mRigid.SetWheelSpeed(mJoint, cmd.omega);
     mRigid.SetSliderDrive(mJoint, cmd.sliderVelocity, cmd.sliderDriven ? cmd.maxSliderForce : 0.0);
-    mRigid.Step(dt);
+}
 
+void WheelRig::OnStepEnd(Real, Real)
+{
+    const Vec3 &F = mCoupling.Force(0), &T = mCoupling.Torque(0);
     mLast.time = mTime;
     mLast.netTraction = F.x();
     // Soil torque about the axle (+y is the driven sense of rotation): resisting it is positive.
     mLast.grossTraction = -T.y() / mS.radius;
     mLast.verticalForce = F.z();
-    mLast.axleHeight = centre.z();
-    mLast.lowestPoint = centre.z() - mS.radius;
-    mLast.forwardPosition = centre.x();
+    mLast.axleHeight = mCentre.z();
+    mLast.lowestPoint = mCentre.z() - mS.radius;
+    mLast.forwardPosition = mCentre.x();
     const Real w = mRigid.AngularVelocity(mWheel).y();
     mLast.slip = w != 0 ? 1 - mRigid.Velocity(mWheel).x() / (w * mS.radius) : 0.0;
     mLast.motorTorque = mRigid.MotorTorque(mJoint);

@@ -4,8 +4,10 @@
 
 #include "core/TriangleMesh.h"
 #include "coupling/BodyCoupling.h"
-#include "granular/MeshWall.h"
+#include "coupling/BulletBodies.h"
+#include "coupling/CoupledStepper.h"
 #include "coupling/WheelDriver.h"
+#include "granular/MeshWall.h"
 #include "granular/World.h"
 #include "rigid/RigidWorld.h"
 
@@ -39,20 +41,23 @@ struct WheelMeasurements
     Real motorTorque = 0;     ///< torque the axle motor applied, N m
 };
 
-/// Coupled stepping through a BodyCoupling of the one wheel, in this order each step (forces are
-/// held over the Bullet step):
+/// The rig's step is the CoupledStepper's, with the one wheel coupled and the rig's driver as its
+/// listener (forces are held over the Bullet step):
 ///  1. the wheel's Bullet pose and velocity become the mesh wall's pose;
 ///  2. the granular world steps (contacts see the wheel surface velocity v + w x r);
 ///  3. the soil's force and torque on the wheel (about its centre) become Bullet external loads;
 ///  4. the driver's command moves the carriage to t + dt and sets the motors; Bullet steps by dt.
-class WheelRig
+class WheelRig : private StepListener
 {
 public:
     /// `wheelMesh` in the wheel's body frame (centre at the origin, axle along y), material `mat`
     /// (the particle-geometry pairs apply). The world's time step must be set.
     WheelRig(GranularWorld& soil, RigidWorld& rigid, const TriangleMesh& wheelMesh, MaterialId mat,
              const WheelRigSettings& settings, std::unique_ptr<WheelDriver> driver);
-    void Step();
+    /// One coupled step (Stepper().Step()).
+    void Step() { mStepper.Step(); }
+    /// The rig's coupled stepper: a scene adds its timed events to it as listeners.
+    CoupledStepper& Stepper() { return mStepper; }
     const WheelMeasurements& Last() const { return mLast; }
     std::size_t WallIndex() const { return mCoupling.Wall(0); }
     /// The rig's own state between steps (time, carriage, last measurements, driver and mesh pose);
@@ -62,10 +67,16 @@ public:
     RigidBodyId Wheel() const { return mWheel; }
 
 private:
+    void OnRigidStep(Real t, Real dt) override;
+    void OnStepEnd(Real t, Real dt) override;
+
     GranularWorld& mSoil;
     RigidWorld& mRigid;
     WheelRigSettings mS;
+    BulletBodies mBullet;
     BodyCoupling mCoupling; // the wheel's mesh and soil loads (coupling 0)
+    CoupledStepper mStepper;
+    Vec3 mCentre = Vec3::Zero(); // the wheel centre the driver saw, m
     std::size_t mJoint = 0;
     RigidBodyId mCarriage = 0, mWheel = 0;
     std::unique_ptr<WheelDriver> mDriver;

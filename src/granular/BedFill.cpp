@@ -75,7 +75,7 @@ std::size_t FillLattice(GranularWorld& world, const LatticeFill& f)
     // The sites span the whole box, each axis with its own spacing (at least minSpacing). A lattice
     // of one spacing starting at lo left the remainder, up to a spacing, empty at the hi faces: the
     // reduced rig's beds had one row in eleven missing at the +y wall, and settled tilted by about
-    // 6 cm across their 48 cm (docs/notes.md).
+    // 6 cm across their 48 cm (docs/decisions/0010-bed-building.md).
     const Vec3 spacing(ext.x() / nx, ext.y() / ny, ext.z() / nz);
     Random rng(f.seed);
     const std::size_t perLayer = std::size_t(nx) * ny;

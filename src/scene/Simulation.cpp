@@ -148,6 +148,14 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
                               "motor_torque", "axle_height"})
             mColumns.push_back(q);
     }
+    if (mRig)
+        mStepper = &mRig->Stepper();
+    else
+    {
+        mOwnStepper = std::make_unique<CoupledStepper>(*mSoil, mBullet.get(), mCoupling.get());
+        mStepper = mOwnStepper.get();
+    }
+    mStepper->AddListener(this);
 }
 
 Simulation::~Simulation() = default;
@@ -230,7 +238,8 @@ void Simulation::BuildBodies()
         mJointDrivers.push_back(
             j.driver.empty() ? nullptr : drivers.Create(j.driver, PluginSettings(j.driverWhere, values)));
     }
-    mCoupling = std::make_unique<BodyCoupling>(*mSoil, *mRigid);
+    mBullet = std::make_unique<BulletBodies>(*mRigid);
+    mCoupling = std::make_unique<BodyCoupling>(*mSoil, *mBullet);
     mCoupled.assign(sc.bodies.size(), -1);
     for (std::size_t k = 0; k < sc.bodies.size(); ++k)
         if (!sc.bodies[k].soilMaterial.empty())
@@ -255,12 +264,8 @@ void Simulation::BuildBodies()
     mColumns.push_back("soil_fz_total");
 }
 
-void Simulation::StepBodies()
+void Simulation::OnRigidStep(Real t, Real)
 {
-    const Real t = mSoil->Time();
-    mCoupling->BeginStep();
-    mSoil->Step(1);
-    mCoupling->EndSoil();
     // Drivers command the Bullet step that starts at t, like the wheel rig's.
     for (std::size_t k = 0; k < mJoints.size(); ++k)
         if (mJointDrivers[k])
@@ -275,7 +280,6 @@ void Simulation::StepBodies()
             else
                 mRigid->SetJointMotor(mJoints[k], c.speed, c.maxTorque);
         }
-    mRigid->Step(mSoil->TimeStep());
 }
 
 void Simulation::SampleBodies(std::vector<Real>& row) const
@@ -322,27 +326,26 @@ void Simulation::SampleBodies(std::vector<Real>& row) const
     row.push_back(total);
 }
 
-void Simulation::Step()
+void Simulation::OnStepBegin(Real t, Real)
 {
+    const Real dt = mSoil->TimeStep();
     // Walls with an end time go at the start of the first step that begins at or after it.
     for (std::size_t k = 0; k < mScene.walls.size(); ++k)
-        if (mScene.walls[k].until > 0 && mSoil->Time() >= mScene.walls[k].until - 0.5 * mSoil->TimeStep())
+        if (mScene.walls[k].until > 0 && t >= mScene.walls[k].until - 0.5 * dt)
             for (std::size_t id : mWallIds[k])
                 if (!mSoil->GetWall(id).removed) mSoil->RemoveWall(id);
-    if (mScene.bed && !mScene.bed->removeSide.empty() &&
-        mSoil->Time() >= mScene.bed->removeAt - 0.5 * mSoil->TimeStep())
+    if (mScene.bed && !mScene.bed->removeSide.empty() && t >= mScene.bed->removeAt - 0.5 * dt)
     {
         const char* sides[] = {"x_lo", "x_hi", "y_lo", "y_hi"};
         for (std::size_t k = 0; k < 4; ++k)
             if (mScene.bed->removeSide == sides[k] && !mSoil->GetWall(mBinWalls[k]).removed)
                 mSoil->RemoveWall(mBinWalls[k]);
     }
-    if (mRig)
-        mRig->Step();
-    else if (mCoupling)
-        StepBodies();
-    else
-        mSoil->Step(1);
+}
+
+void Simulation::Step()
+{
+    mStepper->Step();
 }
 
 bool Simulation::Finished() const

@@ -3,6 +3,8 @@
 #pragma once
 
 #include "coupling/BodyCoupling.h"
+#include "coupling/BulletBodies.h"
+#include "coupling/CoupledStepper.h"
 #include "coupling/JointDriver.h"
 #include "coupling/WheelRig.h"
 #include "granular/SurfaceMap.h"
@@ -22,7 +24,9 @@
 namespace grit
 {
 
-class Simulation
+/// Steps through one CoupledStepper (the wheel rig's, or its own for vehicles and soil alone), on
+/// which the scene's timed events and joint drivers are listeners.
+class Simulation : private StepListener
 {
 public:
     /// Builds everything; a bed is loaded or built (and saved) first. `progress` gets status lines.
@@ -64,7 +68,10 @@ public:
 
 private:
     void BuildBodies();
-    void StepBodies();
+    /// Timed events: walls with an end time, the bed's side taken away.
+    void OnStepBegin(Real t, Real dt) override;
+    /// Joint drivers command the rigid step.
+    void OnRigidStep(Real t, Real dt) override;
     void SampleBodies(std::vector<Real>& row) const;
 
     Scene mScene;
@@ -77,7 +84,10 @@ private:
     std::vector<std::size_t> mBinWalls; // x_lo, x_hi, y_lo, y_hi, floor
     std::vector<std::string> mColumns;
     // Vehicle scenes: bodies, their meshes, joints and drivers, and the soil coupling.
+    std::unique_ptr<BulletBodies> mBullet;
     std::unique_ptr<BodyCoupling> mCoupling;
+    std::unique_ptr<CoupledStepper> mOwnStepper; // vehicles and soil alone
+    CoupledStepper* mStepper = nullptr;          // the rig's or mOwnStepper
     std::vector<RigidBodyId> mBodies;
     std::vector<TriangleMesh> mBodyMeshes;
     std::vector<int> mCoupled; // per body: coupling index or -1
