@@ -53,6 +53,7 @@ add_executable(grit_tests
   unit/coupling/TestWheelRig.cpp
   unit/coupling/TestJointDrivers.cpp
   unit/coupling/TestCoupledStepper.cpp
+  unit/coupling/TestLibraryDrivers.cpp
   unit/scene/TestSceneErrors.cpp
   unit/scene/TestSceneRoundTrip.cpp
   unit/scene/TestBedFactory.cpp
@@ -66,12 +67,17 @@ target_include_directories(grit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grit_tests PRIVATE grit_app grit_plugins grit_driver_plugins grit_rigid grit_coupling Catch2::Catch2)
 target_compile_definitions(grit_tests PRIVATE GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GRIT_TEST_BED_DIR="${CMAKE_CURRENT_BINARY_DIR}/scene-tests/beds")
+add_library(grit_test_driver_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/plugin_slip_driver/slip_driver.c)
+target_include_directories(grit_test_driver_plugin PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(grit_test_driver_plugin PRIVATE m)
+set_target_properties(grit_test_driver_plugin PROPERTIES C_VISIBILITY_PRESET hidden)
 add_library(grit_test_side_effect_plugin MODULE plugins/SideEffectPlugin.cpp)
 target_include_directories(grit_test_side_effect_plugin PRIVATE ${PROJECT_SOURCE_DIR}/include)
-add_dependencies(grit_tests grit_test_side_effect_plugin grit_test_plugin)
+add_dependencies(grit_tests grit_test_side_effect_plugin grit_test_plugin grit_test_driver_plugin)
 target_compile_definitions(grit_tests PRIVATE
   GRIT_TEST_SIDE_EFFECT_PLUGIN_PATH="$<TARGET_FILE:grit_test_side_effect_plugin>"
-  GRIT_TEST_PLUGIN_PATH="$<TARGET_FILE:grit_test_plugin>")
+  GRIT_TEST_PLUGIN_PATH="$<TARGET_FILE:grit_test_plugin>"
+  GRIT_TEST_DRIVER_PLUGIN_PATH="$<TARGET_FILE:grit_test_driver_plugin>")
 catch_discover_tests(grit_tests)
 
 # The public API as a host uses it: <grit/grit.h> and libgrit.so, nothing private.
@@ -157,3 +163,14 @@ add_test(NAME build.granular_only
 add_test(NAME install.host_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+# Wheel and joint drivers from a plugin library, against the built-ins bitwise.
+add_test(NAME plugins.grit_run_loads_drivers
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/driver_plugin_run.sh $<TARGET_FILE:grit>
+          $<TARGET_FILE:grit_test_driver_plugin> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/driver-plugin-test)
+# grit check's estimate of a run against the run, and progress lines in a log.
+add_test(NAME app.run_report
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_report.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/run-report-test)
+add_test(NAME app.summarize
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/summarize_test.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/summarize-test)

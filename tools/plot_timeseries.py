@@ -12,6 +12,13 @@ import argparse
 import csv
 
 import h5py
+
+
+def str_attr(v):
+    """A string attribute: grit writes variable-length UTF-8 (str); older files hold bytes."""
+    return v.decode() if isinstance(v, bytes) else v
+
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -72,7 +79,7 @@ def main():
             if "net_traction" not in ts:
                 raise SystemExit("%s has no wheel columns (a scene without a wheel?)" % a.result)
             data = {k: ts[k][:] for k in COLUMNS}
-            window = f["summary"].attrs["window"].decode() if "summary" in f else ""
+            window = str_attr(f["summary"].attrs["window"]) if "summary" in f else ""
             summary = {k: float(f["summary"][k].attrs["mean"]) for k in f["summary"]} if "summary" in f else {}
     if a.csv:
         write_series(a.csv, source, window, summary, data)

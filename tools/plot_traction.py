@@ -22,6 +22,13 @@ import os
 import sys
 
 import h5py
+
+
+def str_attr(v):
+    """A string attribute: grit writes variable-length UTF-8 (str); older files hold bytes."""
+    return v.decode() if isinstance(v, bytes) else v
+
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -78,7 +85,7 @@ def main():
                 print("skipping %s: no summary (unfinished run)" % path)
                 continue
             s = f["summary"]
-            scene = f.attrs["scene"].decode()
+            scene = str_attr(f.attrs["scene"])
             material = scene_value(scene, "bed", "material") or "?"
             slip = s["slip"].attrs["mean"]
             if a.prescribed:

@@ -4,7 +4,10 @@
  *
  *     GRIT_PLUGIN_ENTRY int grit_plugin_entry(const grit_plugin_host* host);
  *
- * which checks host->abi, registers its models through host->register_contact_model and returns 0.
+ * which checks host->abi, registers its contact models, wheel drivers and joint drivers through the
+ * host's register_* functions and returns 0. A host registers only the kinds it loads the library
+ * for (a scene's contact_model.library, wheel.driver.library, a joint's driver.library) and
+ * ignores the others.
  * Everything crossing the boundary is plain C: numbers in SI units, arrays of doubles (a 3-vector
  * is three consecutive doubles), no exceptions (a plugin reports bad settings through host->fail).
  * A change to any struct here raises GRIT_PLUGIN_ABI; the host refuses a library built for another. */
@@ -78,6 +81,57 @@ typedef struct grit_contact_model_type
     void (*compute)(const void* model, const grit_contact_batch* batch);
 } grit_contact_model_type;
 
+/* What a wheel driver sees of the wheel rig at the start of a step, and what it asks for the step
+ * (docs/coupling.md): SI units. */
+typedef struct grit_wheel_state
+{
+    double time;        /* s since the start */
+    double axle_height; /* m */
+    double radius;      /* wheel radius, m */
+} grit_wheel_state;
+
+typedef struct grit_wheel_command
+{
+    double carriage_speed;   /* forward speed of the carriage, m/s */
+    double omega;            /* axle speed about +y, rad/s */
+    int slider_driven;       /* 0: the slider is free (free sinkage) */
+    double slider_velocity;  /* wheel velocity along the slider when driven, m/s (< 0 lowers) */
+    double max_slider_force; /* N */
+} grit_wheel_command;
+
+/* A wheel driver type: `command` fills the command for the step starting at state->time (the
+ * command arrives zeroed). A driver that keeps state between steps gives its size in doubles and
+ * writes and reads it for checkpoints; one without state returns 0 (save/load may be null). */
+typedef struct grit_wheel_driver_type
+{
+    const char* name;
+    const char* description;
+    void* (*create)(const grit_plugin_host* host, const grit_settings* settings);
+    void (*destroy)(void* driver);
+    void (*command)(void* driver, const grit_wheel_state* state, grit_wheel_command* command);
+    size_t (*state_size)(const void* driver);
+    void (*save_state)(const void* driver, double* state);
+    void (*load_state)(void* driver, const double* state);
+} grit_wheel_driver_type;
+
+/* What a joint driver asks of its revolute joint for the step starting at a time. */
+typedef struct grit_joint_command
+{
+    int torque_mode;   /* 0: a velocity motor; 1: a torque applied directly */
+    double speed;      /* rad/s of the joint's body b relative to a (velocity motor) */
+    double max_torque; /* N m the velocity motor may use */
+    double torque;     /* N m on b about the axis (and its reaction on a), torque mode */
+} grit_joint_command;
+
+typedef struct grit_joint_driver_type
+{
+    const char* name;
+    const char* description;
+    void* (*create)(const grit_plugin_host* host, const grit_settings* settings);
+    void (*destroy)(void* driver);
+    void (*command)(void* driver, double time, grit_joint_command* command);
+} grit_joint_driver_type;
+
 struct grit_plugin_host
 {
     int abi; /* GRIT_PLUGIN_ABI of the host */
@@ -90,6 +144,10 @@ struct grit_plugin_host
     int (*get_real)(const grit_settings* settings, const char* key, double* value);
     /* Records why create fails (it then returns null); the host reports it with the scene's file. */
     void (*fail)(const grit_settings* settings, const char* message);
+    void* wheel_drivers;
+    int (*register_wheel_driver)(void* registry, const grit_wheel_driver_type* type);
+    void* joint_drivers;
+    int (*register_joint_driver)(void* registry, const grit_joint_driver_type* type);
 };
 
 #ifdef __cplusplus

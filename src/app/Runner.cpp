@@ -21,17 +21,37 @@ namespace grit
 namespace
 {
 
-// One progress line, rewritten in place on a terminal (quiet otherwise).
+// One progress line: rewritten in place on a terminal; elsewhere (a batch job, nohup, tee) a plain
+// line every `plainEvery` seconds (0: none), so a log shows the run is alive and when it ends.
 class Progress
 {
 public:
-    explicit Progress(bool enabled) : mOn(enabled && isatty(STDERR_FILENO)) {}
+    Progress(bool enabled, double plainEvery)
+        : mOn(enabled && isatty(STDERR_FILENO)), mPlain(enabled && !mOn && plainEvery > 0),
+          mEvery(plainEvery), mLast(std::chrono::steady_clock::now())
+    {
+    }
     void Line(const std::string& text)
     {
+        if (mPlain)
+        {
+            const auto now = std::chrono::steady_clock::now();
+            if (std::chrono::duration<double>(now - mLast).count() < mEvery) return;
+            mLast = now;
+            std::fprintf(stderr, "grit: progress: %s\n", text.c_str());
+            std::fflush(stderr);
+            return;
+        }
         if (!mOn) return;
         std::fprintf(stderr, "\r%-100s", text.c_str());
         std::fflush(stderr);
         mDirty = true;
+    }
+    /// A line for an enabled progress report only (as the start of a run), always as a whole line.
+    void Info(const std::string& text)
+    {
+        if (!mOn && !mPlain) return;
+        Milestone(text);
     }
     /// A line worth keeping (always printed, also when not on a terminal).
     void Milestone(const std::string& text)
@@ -46,7 +66,9 @@ public:
     }
 
 private:
-    bool mOn;
+    bool mOn, mPlain;
+    double mEvery; // s
+    std::chrono::steady_clock::time_point mLast;
     bool mDirty = false;
 };
 
@@ -110,7 +132,7 @@ RunOutcome RunScene(const RunOptions& opt)
     Scene scene = LoadScene(opt.scene, opt.overrides);
     const int threads = opt.threads > 0 ? opt.threads : scene.solver.threads;
     if (threads > 0) SetThreadCount(threads);
-    Progress progress(opt.progress);
+    Progress progress(opt.progress, opt.progressEvery);
     if (scene.bed && !std::filesystem::exists(scene.bed->file))
         progress.Milestone("building the bed " + scene.bed->file + " (saved for later runs)");
     Simulation sim(scene,
@@ -122,6 +144,21 @@ RunOutcome RunScene(const RunOptions& opt)
                            progress.Line(line);
                    });
     progress.Done();
+    {
+        const ParticleStore& P = sim.Soil().Particles();
+        const Real dtSoil = sim.Soil().TimeStep();
+        char line[256];
+        if (scene.solver.endWheelX)
+            std::snprintf(line, sizeof line, "until the wheel reaches x = %.4g m", *scene.solver.endWheelX);
+        else
+            std::snprintf(line, sizeof line, "about %.4g steps to t = %.4g s", scene.solver.endTime / dtSoil,
+                          scene.solver.endTime);
+        const std::string end = line;
+        std::snprintf(line, sizeof line,
+                      "%zu particles (%zu spheres), time step %.4g s (%.3g of the Rayleigh step), %s",
+                      P.ClumpCount(), P.SphereCount(), dtSoil, sim.RayleighFraction(), end.c_str());
+        progress.Info(line);
+    }
 
     RunOutcome out;
     out.resultPath = std::filesystem::absolute(resultFile).string();
@@ -274,7 +311,8 @@ RunOutcome RunScene(const RunOptions& opt)
                 return out;
             }
             const auto now = std::chrono::steady_clock::now();
-            if (std::chrono::duration<double>(now - lastLine).count() > 0.5)
+            if (std::chrono::duration<double>(now - lastLine).count() >
+                (opt.progressEvery > 0 ? std::min(0.5, opt.progressEvery) : 0.5))
             {
                 lastLine = now;
                 const double wall = std::chrono::duration<double>(now - t0).count();
@@ -307,7 +345,8 @@ RunOutcome RunScene(const RunOptions& opt)
         result->Snapshot(sim.StepCount(), sim.Time(), sim.Soil().Particles(), Placed(sim));
         std::string window;
         const TrackSurface* track = sim.Track() ? &*sim.Track() : nullptr;
-        const std::vector<SummaryEntry> summary = Summarize(scene, out.table, window, track);
+        SummaryWindow w;
+        const std::vector<SummaryEntry> summary = Summarize(scene, out.table, window, track, &w);
         std::vector<std::pair<std::string, Real>> trackAttributes;
         if (track)
             trackAttributes = {
@@ -315,7 +354,7 @@ RunOutcome RunScene(const RunOptions& opt)
                 {"track_bin_height_m", track->binHeight},   {"track_strip_x_lo_m", track->stripLo.x()},
                 {"track_strip_x_hi_m", track->stripHi.x()}, {"track_strip_y_lo_m", track->stripLo.y()},
                 {"track_strip_y_hi_m", track->stripHi.y()}};
-        result->Summary(window, summary, trackAttributes);
+        result->Summary(window, w, summary, trackAttributes);
         // A window the run never reached leaves every mean NaN: a failed run, not a result.
         bool sampled = summary.empty();
         for (const auto& e : summary)

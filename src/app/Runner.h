@@ -18,10 +18,11 @@ struct RunOptions
     /// result.h5, result.xmf, checkpoint.h5 go here; "": grit-out, or for a resume the checkpoint's
     /// folder. A resume writes the result of this folder, which must be the checkpoint's run.
     std::string outDir;
-    int threads = 0;      ///< 0: the scene's solver.threads, else all available
-    std::string resume;   ///< checkpoint to continue from ("" for a new run)
-    bool force = false;   ///< a new run may replace the folder's existing result
-    bool progress = true; ///< a progress line when stderr is a terminal
+    int threads = 0;           ///< 0: the scene's solver.threads, else all available
+    std::string resume;        ///< checkpoint to continue from ("" for a new run)
+    bool force = false;        ///< a new run may replace the folder's existing result
+    bool progress = true;      ///< a progress line (rewritten on a terminal, plain lines otherwise)
+    double progressEvery = 30; ///< s between plain progress lines when stderr is not a terminal (0: none)
     /// Tests only: behave as if a signal arrived after this many steps (0: never).
     std::uint64_t interruptAfter = 0;
 };

@@ -7,10 +7,12 @@
 #include "io/BedFile.h"
 #include "io/H5.h"
 #include "scene/BedFactory.h"
+#include "scene/RunEstimate.h"
 #include "scene/SceneBuild.h"
 #include "scene/Track.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -24,7 +26,7 @@ namespace
 {
 const char* kRunHelp =
     "usage: grit run SCENE [--set path.to.key=value]... [-o DIR] [--threads N] [--resume CKPT] [--force]\n"
-    "                [--quiet]\n"
+    "                [--quiet] [--progress-every S]\n"
     "  Runs a scene file: builds (or loads) its bed, steps to solver.end_time (or the wheel's\n"
     "  solver.end_wheel_x), and writes DIR/result.h5 (timeseries, snapshots, summary; default DIR\n"
     "  grit-out), DIR/result.xmf for ParaView and DIR/checkpoint.h5 (every output.checkpoint_every\n"
@@ -32,6 +34,8 @@ const char* kRunHelp =
     "  run into it is refused. An existing DIR/result.h5 is replaced only with --force. --resume\n"
     "  continues from a checkpoint, bitwise as if never stopped (same scene and --set values), writing\n"
     "  the result of DIR (default: the checkpoint's folder), which must be the checkpoint's run.\n"
+    "  Progress goes to stderr: one line rewritten in place on a terminal, elsewhere (a batch job,\n"
+    "  nohup, tee) a plain line every S seconds (default 30; 0: none); --quiet: neither.\n"
     "  Exit codes: 0 done, 1 an expectation failed, 2 bad command line, 3 bad input, 4 run failed,\n"
     "  130/143 stopped by SIGINT/SIGTERM (checkpoint written).";
 const char* kBedHelp =
@@ -42,7 +46,8 @@ const char* kBedHelp =
 const char* kCheckHelp =
     "usage: grit check SCENE [--set k=v]... [--load-plugins]\n"
     "  Reads and checks a scene (includes, overrides, every key, plugins, mesh files) without\n"
-    "  running it, and prints the resolved scene. A contact-model plugin library is checked only\n"
+    "  running it, and prints what a run will take (particles, the resolved time step against the\n"
+    "  Rayleigh step, steps, memory) and the resolved scene. A plugin library is checked only\n"
     "  with --load-plugins (loading it runs its code). Exit 0 when valid, 3 with the first problem.";
 const char* kTrackHelp =
     "usage: grit track SCENE [--set k=v]...\n"
@@ -66,6 +71,7 @@ struct Args
     std::vector<std::string> positional, overrides;
     std::string outDir, resume; // outDir "": the command's default
     int threads = 0;
+    double progressEvery = 30; // s
     bool quiet = false, force = false, help = false, loadPlugins = false;
 };
 
@@ -106,6 +112,22 @@ Args Parse(int argc, char** argv, const char* help)
         }
         else if (s == "--quiet")
             a.quiet = true;
+        else if (s == "--progress-every")
+        {
+            const std::string v = value();
+            std::size_t used = 0;
+            double t = -1;
+            try
+            {
+                t = std::stod(v, &used);
+            }
+            catch (const std::exception&)
+            {
+            }
+            if (used != v.size() || !(t >= 0) || !std::isfinite(t))
+                throw std::invalid_argument("--progress-every needs seconds >= 0, got '" + v + "'");
+            a.progressEvery = t;
+        }
         else if (s == "--force")
             a.force = true;
         else if (s == "--load-plugins")
@@ -186,6 +208,7 @@ int RunMain(int argc, char** argv)
                        o.resume = a.resume;
                        o.force = a.force;
                        o.progress = !a.quiet;
+                       o.progressEvery = a.progressEvery;
                        const RunOutcome r = RunScene(o);
                        PrintOutcome(r);
                        return r.exitCode;
@@ -242,10 +265,27 @@ int CheckMain(int argc, char** argv)
                                                : "; " + std::to_string(s.warnings.size()) +
                                                      (s.warnings.size() == 1 ? " warning" : " warnings");
                 std::printf("# %s: valid (%zu materials, %zu templates, %zu particles, %zu walls%s%s, %zu "
-                            "expectations%s)\n%s",
+                            "expectations%s)\n",
                             file.c_str(), s.materials.size(), s.templates.size(), s.particles.size(),
                             s.walls.size(), s.bed ? ", a bed" : "", s.wheel ? ", a wheel" : "",
-                            s.expects.size(), warned.c_str(), s.resolvedText.c_str());
+                            s.expects.size(), warned.c_str());
+                const RunEstimate e = EstimateRun(s);
+                if (!e.bedRefused.empty())
+                    std::printf("# bed file refused for this scene: %s\n", e.bedRefused.c_str());
+                std::printf(
+                    "# run: %zu particles (%zu spheres%s), time step %.4g s (%.3g of the Rayleigh step "
+                    "%.4g s), ",
+                    e.clumps, e.spheres,
+                    !s.bed          ? ""
+                    : e.bedFromFile ? ", the bed from its file"
+                                    : ", the bed at most, when built",
+                    e.timeStep, e.rayleighStep > 0 ? e.timeStep / e.rayleighStep : 0.0, e.rayleighStep);
+                if (s.solver.endWheelX)
+                    std::printf("until the wheel reaches x = %.4g m", *s.solver.endWheelX);
+                else
+                    std::printf("%.4g steps to t = %.4g s", e.steps, s.solver.endTime);
+                std::printf(", particles' memory about %.0f MB\n%s", e.memoryBytes / 1e6,
+                            s.resolvedText.c_str());
             }
             return kExitOk;
         });

@@ -2,6 +2,7 @@
 // (settle, wheel).
 #include "SceneCommands.h"
 #include "SettleCommand.h"
+#include "SummarizeCommand.h"
 #include "WheelCommand.h"
 #include "io/ResultFile.h"
 
@@ -21,6 +22,7 @@ void Usage()
               "  check SCENE   validate a scene without running it\n"
               "  info FILE.h5  what a result, bed or checkpoint file holds\n"
               "  track SCENE   how high the wheel's track stands on the scene's saved bed\n"
+              "  summarize FILE.h5  a result's window means, deviations and standard errors\n"
               "  test SCENE... run scenes and check their expect blocks\n"
               "  settle        demo: a settling bed of GEMM clumps\n"
               "  wheel         demo: the paper's wheel on a small bed, without a scene file\n"
@@ -49,6 +51,7 @@ int main(int argc, char** argv)
         if (!std::strcmp(c, "check")) return CheckMain(argc, argv);
         if (!std::strcmp(c, "info")) return InfoMain(argc, argv);
         if (!std::strcmp(c, "track")) return TrackMain(argc, argv);
+        if (!std::strcmp(c, "summarize")) return SummarizeMain(argc, argv);
         if (!std::strcmp(c, "test")) return TestMain(argc, argv);
         if (!std::strcmp(c, "settle")) return SettleMain(argc, argv);
         if (!std::strcmp(c, "wheel")) return WheelMain(argc, argv);

@@ -1,10 +1,10 @@
 #include "granular/ContactModelRegistry.h"
 
 #include "core/Error.h"
+#include "granular/PluginLibrary.h"
 #include "grit/Plugin.h"
 
 #include <cstddef>
-#include <dlfcn.h>
 #include <type_traits>
 
 namespace grit
@@ -30,39 +30,6 @@ static_assert(offsetof(PairCoeffs, Estar) == offsetof(grit_pair_coeffs, e_star) 
                   offsetof(grit_pair_coeffs, restitution) &&
               offsetof(PairCoeffs, props) + offsetof(PairProps, surfaceEnergy) ==
                   offsetof(grit_pair_coeffs, surface_energy));
-
-/// What a plugin's create() sees as its grit_settings: the settings and the first error it met.
-struct SettingsCall
-{
-    const PluginSettings* settings;
-    std::string error;
-};
-
-int GetReal(const grit_settings* s, const char* key, double* value)
-{
-    auto* call = reinterpret_cast<SettingsCall*>(const_cast<grit_settings*>(s));
-    if (!call->settings->Has(key)) return 0;
-    try
-    {
-        *value = call->settings->GetReal(key, 0);
-        return 1;
-    }
-    catch (const std::exception& e)
-    {
-        if (call->error.empty()) call->error = e.what();
-        return -1;
-    }
-}
-
-void RecordFailure(const grit_settings* s, const char* message)
-{
-    auto* call = reinterpret_cast<SettingsCall*>(const_cast<grit_settings*>(s));
-    if (call->error.empty()) call->error = message ? message : "failed";
-}
-
-int RegisterModel(void* registry, const grit_contact_model_type* type);
-
-const grit_plugin_host kHost = {GRIT_PLUGIN_ABI, nullptr, RegisterModel, GetReal, RecordFailure};
 
 /// A contact model from a plugin library, behind the engine's ContactModel interface.
 class LibraryModel : public ContactModel
@@ -118,16 +85,8 @@ int RegisterModel(void* registry, const grit_contact_model_type* type)
         r.Register(t.name, t.description ? t.description : "",
                    [t](const PluginSettings& settings) -> std::unique_ptr<ContactModel>
                    {
-                       SettingsCall call{&settings, {}};
-                       void* model = t.create(&kHost, reinterpret_cast<const grit_settings*>(&call));
-                       if (!model || !call.error.empty())
-                       {
-                           if (model) t.destroy(model);
-                           Fail(t.name, ": ",
-                                call.error.empty() ? "the plugin could not create it" : call.error);
-                       }
-                       auto m = std::make_unique<LibraryModel>(t, model);
-                       settings.Finish(t.name);
+                       auto m = std::make_unique<LibraryModel>(
+                           t, CreatePluginObject(t.create, t.destroy, settings, t.name));
                        Require(m->HistorySize() >= 0, t.name, ": history size ", m->HistorySize(), " < 0");
                        return m;
                    });
@@ -143,25 +102,10 @@ int RegisterModel(void* registry, const grit_contact_model_type* type)
 
 void ContactModelRegistry::LoadLibrary(const std::string& path)
 {
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    Require(handle != nullptr, "plugin library '", path, "': cannot load (", dlerror(), ")");
-    using Entry = int (*)(const grit_plugin_host*);
-    auto entry = reinterpret_cast<Entry>(dlsym(handle, "grit_plugin_entry"));
-    if (!entry)
-    {
-        Require(dlsym(handle, "grit_register_plugins") == nullptr, "plugin library '", path,
-                "': exports the C++ entry grit_register_plugins, which grit no longer loads; export "
-                "int grit_plugin_entry(const grit_plugin_host*) from include/grit/Plugin.h and rebuild");
-        Fail("plugin library '", path, "': no extern \"C\" symbol grit_plugin_entry (include/grit/Plugin.h)");
-    }
-    grit_plugin_host host = kHost;
-    host.registry = this;
-    const std::size_t before = Names().size();
-    const int rc = entry(&host);
-    Require(rc == 0, "plugin library '", path, "': its grit_plugin_entry failed (returned ", rc,
-            "; this grit has plugin ABI ", GRIT_PLUGIN_ABI, ", a model name may be taken)");
-    Require(Names().size() > before, "plugin library '", path, "': registered no contact model");
-    // The handle stays open: the registered factories live in the library.
+    PluginTargets t;
+    t.contactModels = this;
+    t.registerContactModel = RegisterModel;
+    LoadPluginLibrary(path, t);
 }
 
 } // namespace grit

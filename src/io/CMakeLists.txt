@@ -8,7 +8,7 @@ add_custom_target(grit_commit_id
           -P ${CMAKE_CURRENT_SOURCE_DIR}/CommitId.cmake
   BYPRODUCTS ${GRIT_COMMIT_HEADER}
   COMMENT "" VERBATIM)
-add_library(grit_io STATIC H5.cpp BedFile.cpp ResultFile.cpp Checkpoint.cpp OutputLock.cpp)
+add_library(grit_io STATIC H5.cpp BedFile.cpp ResultFile.cpp Checkpoint.cpp OutputLock.cpp Units.cpp)
 add_dependencies(grit_io grit_commit_id)
 target_include_directories(grit_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_include_directories(grit_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -472,17 +472,24 @@ void Truncate(hid_t loc, const std::string& name, hsize_t n)
 
 void SetAttr(hid_t loc, const std::string& name, const std::string& value)
 {
+    // Variable-length UTF-8, which readers (h5py, ParaView) take as text rather than bytes.
     if (H5Aexists(loc, name.c_str()) > 0) H5Adelete(loc, name.c_str());
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type.Id(), std::max<std::size_t>(1, value.size()));
+    H5Tset_size(type.Id(), H5T_VARIABLE);
     H5Tset_cset(type.Id(), H5T_CSET_UTF8);
-    H5Tset_strpad(type.Id(), H5T_STR_NULLPAD);
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
     Handle a(H5Acreate2(loc, name.c_str(), type.Id(), space.Id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     if (!a.Valid()) FailWrite("HDF5: cannot create attribute '", name, "' on ", NameOf(loc));
-    const std::string padded = value.empty() ? std::string(1, '\0') : value;
-    if (H5Awrite(a.Id(), type.Id(), padded.data()) < 0)
+    const char* text = value.c_str();
+    if (H5Awrite(a.Id(), type.Id(), &text) < 0)
         FailWrite("HDF5: cannot write attribute '", name, "' on ", NameOf(loc));
+}
+
+void SetAttrOn(hid_t loc, const std::string& object, const std::string& name, const std::string& value)
+{
+    Handle o(H5Oopen(loc, object.c_str(), H5P_DEFAULT), H5Oclose);
+    if (!o.Valid()) FailWrite("HDF5: cannot open '", object, "' in ", NameOf(loc));
+    SetAttr(o.Id(), name, value);
 }
 
 namespace
@@ -533,13 +540,25 @@ std::string GetAttrString(hid_t loc, const std::string& name)
     Handle a(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
     Require(a.Valid(), "HDF5: no attribute '", name, "' on ", NameOf(loc));
     Handle type(H5Aget_type(a.Id()), H5Tclose);
-    Require(H5Tget_class(type.Id()) == H5T_STRING && !H5Tis_variable_str(type.Id()), "HDF5: attribute '",
-            name, "' is not a fixed-length string");
-    std::string s(H5Tget_size(type.Id()), '\0');
+    Require(H5Tget_class(type.Id()) == H5T_STRING, "HDF5: attribute '", name, "' is not a string");
+    Handle space(H5Aget_space(a.Id()), H5Sclose);
+    Require(H5Sget_simple_extent_npoints(space.Id()) == 1, "HDF5: attribute '", name, "' is not one string");
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_cset(mem.Id(), H5Tget_cset(type.Id())); // HDF5 does not convert between character sets
+    if (H5Tis_variable_str(type.Id()) > 0)
+    {
+        // Variable length (what grit writes); older files hold fixed-length strings (below).
+        H5Tset_size(mem.Id(), H5T_VARIABLE);
+        char* text = nullptr;
+        Require(H5Aread(a.Id(), mem.Id(), &text) >= 0 && text != nullptr, "HDF5: cannot read attribute '",
+                name, "'");
+        std::string s(text);
+        H5free_memory(text);
+        return s;
+    }
+    std::string s(H5Tget_size(type.Id()), '\0');
     H5Tset_size(mem.Id(), s.size());
     H5Tset_strpad(mem.Id(), H5T_STR_NULLPAD);
-    H5Tset_cset(mem.Id(), H5Tget_cset(type.Id())); // HDF5 does not convert between character sets
     Require(H5Aread(a.Id(), mem.Id(), s.data()) >= 0, "HDF5: cannot read attribute '", name, "'");
     while (!s.empty() && s.back() == '\0')
         s.pop_back();

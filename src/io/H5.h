@@ -126,6 +126,8 @@ void Truncate(hid_t loc, const std::string& name, hsize_t n);
 hsize_t Length(hid_t loc, const std::string& name);
 
 void SetAttr(hid_t loc, const std::string& name, const std::string& value);
+/// Sets a string attribute on the object `object` (a path relative to loc).
+void SetAttrOn(hid_t loc, const std::string& object, const std::string& name, const std::string& value);
 void SetAttr(hid_t loc, const std::string& name, Real value);
 void SetAttr(hid_t loc, const std::string& name, long long value);
 bool HasAttr(hid_t loc, const std::string& name);

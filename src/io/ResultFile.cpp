@@ -1,6 +1,7 @@
 #include "io/ResultFile.h"
 
 #include "core/Error.h"
+#include "io/Units.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -79,11 +80,15 @@ void ResultFile::WriteHeader(const std::vector<std::string>& columns, const RunI
         h5::SetAttr(root, "bed_slope_y", info.bedSlopeY);
     }
     h5::SetAttr(root, "status", std::string("running"));
+    h5::SetAttr(root, "format_version", kResultFormat);
     h5::Handle ts = h5::Group(root, "timeseries");
     std::string names;
     for (const auto& c : columns)
     {
         h5::CreateAppendable(ts.Id(), c, 1024);
+        h5::SetAttrOn(ts.Id(), c, "units", ColumnUnit(c));
+        if (const std::string d = ColumnDescription(c); !d.empty())
+            h5::SetAttrOn(ts.Id(), c, "description", d);
         names += (names.empty() ? "" : ",") + c;
     }
     h5::SetAttr(ts.Id(), "columns", names);
@@ -234,6 +239,9 @@ void ResultFile::WriteSnapshot(std::uint64_t step, Real time, const ParticleStor
     h5::WriteVectors(g.Id(), "sphere_position", p.spherePosition);
     h5::Write(g.Id(), "sphere_radius", p.sphereRadius.data(), {ns});
     h5::Write(g.Id(), "sphere_owner", p.sphereOwner.data(), {ns});
+    for (const char* d : {"position", "velocity", "angular_velocity", "orientation", "template", "id",
+                          "sphere_position", "sphere_radius", "sphere_owner"})
+        h5::SetAttrOn(g.Id(), d, "units", DatasetUnit(d));
     SnapshotInfo info{step, time, n, ns, {}, {}};
     std::string names;
     for (const auto& m : meshes)
@@ -246,6 +254,7 @@ void ResultFile::WriteSnapshot(std::uint64_t step, Real time, const ParticleStor
             for (const auto& f : m.mesh->triangles)
                 t.insert(t.end(), f.begin(), f.end());
             h5::Write(mg.Id(), "triangles", t.data(), {hsize_t(m.mesh->triangles.size()), 3});
+            h5::SetAttrOn(mg.Id(), "triangles", "units", DatasetUnit("triangles"));
         }
         std::vector<Vec3> world;
         const Mat3 R = m.orientation.toRotationMatrix();
@@ -253,6 +262,7 @@ void ResultFile::WriteSnapshot(std::uint64_t step, Real time, const ParticleStor
             world.push_back(m.position + R * v);
         h5::Handle mg = h5::Group(g.Id(), "meshes/" + m.name);
         h5::WriteVectors(mg.Id(), "vertices", world);
+        h5::SetAttrOn(mg.Id(), "vertices", "units", DatasetUnit("vertices"));
         info.meshes.emplace_back(m.name, m.mesh->triangles.size());
         info.vertices.push_back(world.size());
         names += (names.empty() ? "" : ",") + m.name;
@@ -262,21 +272,27 @@ void ResultFile::WriteSnapshot(std::uint64_t step, Real time, const ParticleStor
     WriteXdmf();
 }
 
-void ResultFile::Summary(const std::string& window, const std::vector<SummaryEntry>& entries,
+void ResultFile::Summary(const std::string& window, const SummaryWindow& w,
+                         const std::vector<SummaryEntry>& entries,
                          const std::vector<std::pair<std::string, Real>>& attributes)
 {
     mFile->Reserve(65536 + entries.size() * 4096 + attributes.size() * 512);
-    Guarded([&] { WriteSummary(window, entries, attributes); });
+    Guarded([&] { WriteSummary(window, w, entries, attributes); });
     Flush();
 }
 
-void ResultFile::WriteSummary(const std::string& window, const std::vector<SummaryEntry>& entries,
+void ResultFile::WriteSummary(const std::string& window, const SummaryWindow& w,
+                              const std::vector<SummaryEntry>& entries,
                               const std::vector<std::pair<std::string, Real>>& attributes)
 {
     const hid_t root = mFile->Id();
     if (h5::Exists(root, "summary")) h5::Delete(root, "summary");
     h5::Handle g = h5::Group(root, "summary");
     h5::SetAttr(g.Id(), "window", window);
+    h5::SetAttr(g.Id(), "window_by", w.by);
+    h5::SetAttr(g.Id(), "window_lo", w.lo);
+    h5::SetAttr(g.Id(), "window_hi", w.hi);
+    h5::SetAttr(g.Id(), "window_unit", w.unit);
     for (const auto& [name, value] : attributes)
         h5::SetAttr(g.Id(), name, value);
     for (const auto& e : entries)
@@ -284,7 +300,9 @@ void ResultFile::WriteSummary(const std::string& window, const std::vector<Summa
         h5::Handle q = h5::Group(g.Id(), e.quantity);
         h5::SetAttr(q.Id(), "mean", e.mean);
         h5::SetAttr(q.Id(), "std", e.std);
+        h5::SetAttr(q.Id(), "sem", e.sem);
         h5::SetAttr(q.Id(), "samples", (long long)e.samples);
+        h5::SetAttr(q.Id(), "units", ColumnUnit(e.quantity));
     }
 }
 

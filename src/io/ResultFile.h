@@ -43,8 +43,23 @@ struct SummaryEntry
 {
     std::string quantity;
     Real mean = 0, std = 0;
+    /// Standard error of the mean by batch means (10 blocks of consecutive records, which allows
+    /// for their correlation); NaN with fewer than 20 samples.
+    Real sem = 0;
     std::size_t samples = 0;
 };
+
+/// The summary's window: records whose column `by` lies in [lo, hi] (in `unit`).
+struct SummaryWindow
+{
+    std::string by = "time";
+    Real lo = -1e300, hi = 1e300;
+    std::string unit = "s";
+};
+
+/// Version of the result file's layout (root attribute format_version). 2: units attributes,
+/// variable-length strings, the summary window as attributes and each quantity's sem.
+constexpr long long kResultFormat = 2;
 
 class ResultFile
 {
@@ -70,7 +85,7 @@ public:
                   const std::vector<PlacedMesh>& meshes);
     /// Writes /summary (replacing an earlier one): window description, entries, and `attributes`
     /// (name, value in SI units) on the group.
-    void Summary(const std::string& window, const std::vector<SummaryEntry>& entries,
+    void Summary(const std::string& window, const SummaryWindow& w, const std::vector<SummaryEntry>& entries,
                  const std::vector<std::pair<std::string, Real>>& attributes = {});
     /// Sets a root attribute (e.g. wall time, status).
     void SetAttribute(const std::string& name, const std::string& value);
@@ -96,7 +111,8 @@ private:
     void FlushRows();
     void WriteSnapshot(std::uint64_t step, Real time, const ParticleStore& p,
                        const std::vector<PlacedMesh>& meshes);
-    void WriteSummary(const std::string& window, const std::vector<SummaryEntry>& entries,
+    void WriteSummary(const std::string& window, const SummaryWindow& w,
+                      const std::vector<SummaryEntry>& entries,
                       const std::vector<std::pair<std::string, Real>>& attributes);
     /// Runs `write`; on a WriteFailure abandons the file (h5::File::Abandon) and rethrows.
     template <typename F> void Guarded(F&& write);

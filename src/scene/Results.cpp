@@ -31,12 +31,41 @@ std::vector<std::size_t> WindowRows(const Table& t, const std::string& by, Real 
     return rows;
 }
 
+constexpr std::size_t kBatches = 10;
+
+// Standard error of the mean of consecutive values by batch means: kBatches blocks of equal length
+// (the remainder left out), which allows for the records' correlation over less than a block; NaN
+// with fewer than 2 kBatches values (as tools/study_stats.py's batch_sem).
+Real BatchSem(const std::vector<Real>& v)
+{
+    if (v.size() < 2 * kBatches) return std::numeric_limits<Real>::quiet_NaN();
+    const std::size_t n = v.size() / kBatches;
+    Real means[kBatches], mu = 0;
+    for (std::size_t b = 0; b < kBatches; ++b)
+    {
+        Real sum = 0;
+        for (std::size_t k = b * n; k < (b + 1) * n; ++k)
+            sum += v[k];
+        means[b] = sum / Real(n);
+        mu += means[b];
+    }
+    mu /= Real(kBatches);
+    Real var = 0;
+    for (Real m : means)
+        var += (m - mu) * (m - mu);
+    return std::sqrt(var / Real(kBatches - 1) / Real(kBatches));
+}
+
 // Mean and standard deviation over the rows' finite values (a body's local sinkage is NaN while it
 // is off the bed); `samples` receives how many there were (none: NaN). All finite: the plain sums,
 // in row order.
 void MeanStd(const Table& t, int c, const std::vector<std::size_t>& rows, Real& mean, Real& std,
-             std::size_t& samples)
+             std::size_t& samples, Real& sem)
 {
+    std::vector<Real> finite;
+    for (std::size_t r : rows)
+        if (std::isfinite(t.rows[r][c])) finite.push_back(t.rows[r][c]);
+    sem = BatchSem(finite);
     mean = 0;
     samples = 0;
     for (std::size_t r : rows)
@@ -66,10 +95,28 @@ std::string WindowText(const std::string& by, Real lo, Real hi)
 }
 } // namespace
 
+std::vector<SummaryEntry> SummarizeColumns(const Table& t, const std::vector<std::string>& columns,
+                                           const SummaryWindow& w)
+{
+    const std::vector<std::size_t> rows = WindowRows(t, w.by, w.lo, w.hi);
+    std::vector<SummaryEntry> out;
+    for (const auto& q : columns)
+    {
+        const int c = t.Column(q);
+        if (c < 0) continue;
+        SummaryEntry e;
+        e.quantity = q;
+        MeanStd(t, c, rows, e.mean, e.std, e.samples, e.sem);
+        out.push_back(e);
+    }
+    return out;
+}
+
 std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string& window,
-                                    const TrackSurface* track)
+                                    const TrackSurface* track, SummaryWindow* w)
 {
     const OutputSpec& o = s.output;
+    if (w) *w = {o.windowBy, o.windowLo, o.windowHi, o.windowBy == "time" ? "s" : "m"};
     window = WindowText(o.windowBy, o.windowLo, o.windowHi);
     const std::vector<std::size_t> rows = WindowRows(t, o.windowBy, o.windowLo, o.windowHi);
     std::vector<std::string> quantities = {"kinetic_energy", "contacts"};
@@ -92,7 +139,7 @@ std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string&
         if (c < 0) continue; // a column this run does not have (no bed: no local sinkage)
         SummaryEntry e;
         e.quantity = q;
-        MeanStd(t, c, rows, e.mean, e.std, e.samples);
+        MeanStd(t, c, rows, e.mean, e.std, e.samples, e.sem);
         out.push_back(e);
         // The offset is one number for the whole run, so it shifts the mean and leaves the
         // deviation over the window as it is.
@@ -183,9 +230,9 @@ std::vector<ExpectResult> Evaluate(const Scene& s, const Table& table)
             r.problem = "no records inside the window";
         else
         {
-            Real mean = 0, std = 0;
+            Real mean = 0, std = 0, sem = 0;
             std::size_t finite = 0;
-            MeanStd(t, c, rows, mean, std, finite);
+            MeanStd(t, c, rows, mean, std, finite, sem);
             if ((e.stat == "mean" || e.stat == "std") && finite == 0)
                 r.problem = "no finite values inside the window";
             else if (e.stat == "mean")

@@ -27,8 +27,13 @@ struct Table
 /// local sinkage is NaN off the bed), which its `samples` counts. `window` receives a description
 /// of the window. With the wheel's `track`, also `track_sinkage` (m): the sinkage's mean plus the
 /// track's offset, with the sinkage's deviation.
+/// `w`, when given, receives the window.
 std::vector<SummaryEntry> Summarize(const Scene& s, const Table& t, std::string& window,
-                                    const TrackSurface* track = nullptr);
+                                    const TrackSurface* track = nullptr, SummaryWindow* w = nullptr);
+/// Mean, standard deviation, batch-means standard error and samples of each of `columns` over the
+/// rows inside window `w` (as Summarize does for the scene's quantities; `grit summarize`).
+std::vector<SummaryEntry> SummarizeColumns(const Table& t, const std::vector<std::string>& columns,
+                                           const SummaryWindow& w);
 
 struct ExpectResult
 {

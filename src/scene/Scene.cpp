@@ -93,6 +93,8 @@ void ReadPairs(const SceneReader& root, Scene& s)
         p.props.staticFriction = r.Number("static_friction", Range::NonNegative(), "");
         p.props.rollingFriction = r.Number("rolling_friction", Range::NonNegative(), "");
         p.props.surfaceEnergy = r.Number("surface_energy", Range::NonNegative(), "J/m^2", 0.0);
+        if (const SceneNode* g = r.Node().Find("surface_energy"))
+            p.surfaceEnergyWhere = g->Where() + ": " + r.Child("surface_energy");
         for (const auto& [key, v] : {std::pair<const char*, Real>{"static_friction", p.props.staticFriction},
                                      {"rolling_friction", p.props.rollingFriction}})
             Plausible(s, r.Node().Find(key), r.Child(key), v, 0, 10, "",
@@ -337,9 +339,12 @@ void ReadWheel(const SceneReader& root, Scene& s)
     const SceneReader r = root.Map("wheel");
     WheelSpec w;
     w.mesh = r.ExistingFile("mesh");
+    w.meshScale = r.Number("mesh_scale", Range::Positive(), "", 1.0);
     w.material = MaterialRef(r, "material", s);
     w.radius = r.Number("radius", Range::Positive(), "m");
     w.width = r.Number("width", Range::Positive(), "m");
+    w.radiusWhere = r.Node().Find("radius")->Where() + ": " + r.Child("radius");
+    w.widthWhere = r.Node().Find("width")->Where() + ": " + r.Child("width");
     if (r.Has("mass") == r.Has("density"))
         root.Error("wheel", "exactly one of 'mass' (kg) and 'density' (kg/m^3)");
     w.mass = r.Number("mass", Range::Positive(), "kg", 0.0);
@@ -368,6 +373,7 @@ void ReadWheel(const SceneReader& root, Scene& s)
     w.driver = d.String("name");
     w.driverWhere = d.Node().Find("name")->Where();
     if (d.Has("settings")) w.driverSettings = d.ScalarMap("settings");
+    if (d.Has("library")) w.driverLibrary = d.ExistingFile("library");
     d.Finish();
     r.Finish();
     if (!s.bed) root.Error("wheel", "a 'bed' section as well (the wheel rig runs on a bed)");
@@ -458,6 +464,7 @@ void ReadBodies(const SceneReader& root, Scene& s)
                 j.driver = d.String("name");
                 j.driverWhere = d.Node().Find("name")->Where();
                 if (d.Has("settings")) j.driverSettings = d.ScalarMap("settings");
+                if (d.Has("library")) j.driverLibrary = d.ExistingFile("library");
                 d.Finish();
             }
             r.Finish();

@@ -34,6 +34,8 @@ struct PairSpec
 {
     std::string a, b;
     PairProps props;
+    std::string
+        surfaceEnergyWhere; ///< "file:line:col: pairs.N.surface_energy" where it was given ("" if not)
 };
 
 struct ParticleSpec
@@ -81,6 +83,8 @@ struct BedSpec
 struct WheelSpec
 {
     std::string mesh, material;
+    Real meshScale = 1;                   ///< factor on the mesh file's coordinates (0.001: a file in mm)
+    std::string radiusWhere, widthWhere;  ///< file:line:col of the keys, for the mesh check
     Real radius = 0, width = 0, mass = 0; ///< m, m, kg (mass 0: from density and the mesh volume)
     Real density = 0;                     ///< kg/m^3, when the mass is not given
     Vec3 inertia = Vec3::Zero();          ///< principal moments, kg m^2 (zero: see inertiaFrom)
@@ -90,6 +94,7 @@ struct WheelSpec
     bool clearGrains = false;  ///< clearance from the highest grain under the wheel, not the mean surface
     Real maxMotorTorque = 1e5; ///< N m
     std::string driver, driverWhere;
+    std::string driverLibrary; ///< a plugin library the driver comes from ("" for the built-ins)
     std::vector<std::pair<std::string, std::string>> driverSettings;
 };
 
@@ -122,6 +127,7 @@ struct JointSpec
     Vec3 anchor = Vec3::Zero(), axis = Vec3::UnitY();
     Real stiffness = 0, damping = 0;
     std::string driver, driverWhere;
+    std::string driverLibrary; ///< a plugin library the driver comes from ("" for the built-ins)
     std::vector<std::pair<std::string, std::string>> driverSettings;
 };
 

@@ -3,9 +3,12 @@
 #include "BuiltinDrivers.h"
 #include "BuiltinPlugins.h"
 #include "core/Error.h"
+#include "coupling/LibraryDrivers.h"
 #include "granular/MeshWall.h"
 #include "rigid/MeshImport.h"
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace grit
@@ -54,22 +57,31 @@ std::unique_ptr<ContactModel> MakeContactModel(const Scene& s)
     ContactModelRegistry registry = MakeBuiltinRegistry();
     if (!s.pluginLibrary.empty()) registry.LoadLibrary(s.pluginLibrary);
     std::string name = s.contactModel;
+    // Only pairs that can meet count: a material library may hold cohesive materials unused here.
+    std::set<std::string> used;
+    for (const auto& p : s.particles)
+        used.insert(p.material);
+    for (const auto& w : s.walls)
+        used.insert(w.material);
+    if (s.bed) used.insert({s.bed->material, s.bed->wallMaterial});
+    if (s.wheel) used.insert(s.wheel->material);
+    for (const auto& b : s.bodies)
+        if (!b.soilMaterial.empty()) used.insert(b.soilMaterial);
     if (name == "auto")
     {
-        // Only pairs that can meet count: a material library may hold cohesive materials unused here.
-        std::set<std::string> used;
-        for (const auto& p : s.particles)
-            used.insert(p.material);
-        for (const auto& w : s.walls)
-            used.insert(w.material);
-        if (s.bed) used.insert({s.bed->material, s.bed->wallMaterial});
-        if (s.wheel) used.insert(s.wheel->material);
-        for (const auto& b : s.bodies)
-            if (!b.soilMaterial.empty()) used.insert(b.soilMaterial);
         name = "hertz_mindlin";
         for (const auto& p : s.pairs)
             if (p.props.surfaceEnergy > 0 && used.count(p.a) && used.count(p.b)) name = "hertz_mindlin_jkr";
     }
+    // Hertz-Mindlin has no cohesion: a surface energy given to a pair that meets would be ignored.
+    if (name == "hertz_mindlin")
+        for (const auto& p : s.pairs)
+            if (p.props.surfaceEnergy > 0 && used.count(p.a) && used.count(p.b))
+                Fail(p.surfaceEnergyWhere.empty() ? s.file : p.surfaceEnergyWhere, " = ",
+                     p.props.surfaceEnergy, " J/m^2 (", p.a, " - ", p.b,
+                     ") would be ignored: contact_model hertz_mindlin (", s.contactModelWhere,
+                     ") has no cohesion. Use contact_model: {name: hertz_mindlin_jkr} or "
+                     "{name: auto}, or give this pair surface_energy: 0");
     std::map<std::string, std::string> values(s.contactSettings.begin(), s.contactSettings.end());
     if (!registry.Has(name))
     {
@@ -83,13 +95,38 @@ std::unique_ptr<ContactModel> MakeContactModel(const Scene& s)
     return WithContext(where, [&] { return registry.Create(name, PluginSettings(where, values)); });
 }
 
+TriangleMesh LoadWheelMesh(const Scene& s)
+{
+    const WheelSpec& w = *s.wheel;
+    MeshTransform t;
+    t.scale = Vec3::Constant(w.meshScale);
+    const TriangleMesh m = WithContext(s.file + ": wheel.mesh", [&] { return LoadMesh(w.mesh, t); });
+    Real reach = 0, lo = 1e300, hi = -1e300;
+    for (const Vec3& v : m.vertices)
+    {
+        reach = std::max(reach, std::hypot(v.x(), v.z()));
+        lo = std::min(lo, v.y());
+        hi = std::max(hi, v.y());
+    }
+    const std::string scaled = w.meshScale == 1 ? "" : " (after wheel.mesh_scale)";
+    const std::string fix = "; give the mesh's size, or wheel.mesh_scale for a file in other units "
+                            "(0.001 for millimetres), SI throughout";
+    if (!(w.radius >= 0.8 * reach && w.radius <= 1.01 * reach))
+        Fail(w.radiusWhere, " = ", w.radius, " m does not match the mesh ", w.mesh, ", whose vertices reach ",
+             reach, " m from the axle", scaled, fix);
+    if (std::abs((hi - lo) - w.width) > 0.02 * w.width)
+        Fail(w.widthWhere, " = ", w.width, " m does not match the mesh ", w.mesh, ", ", hi - lo,
+             " m along the axle (y)", scaled, fix);
+    return m;
+}
+
 void ValidateMeshes(const Scene& s)
 {
     const auto load = [&](const std::string& key, const std::string& file)
     { WithContext(s.file + ": " + key, [&] { return LoadMesh(file); }); };
     for (const auto& w : s.walls)
         if (w.type == "mesh") load("wall '" + w.name + "' file", w.file);
-    if (s.wheel) load("wheel.mesh", s.wheel->mesh);
+    if (s.wheel) LoadWheelMesh(s);
     if (s.ground) load("ground.mesh", s.ground->mesh);
     for (const auto& b : s.bodies)
         if (!b.mesh.empty()) load("body '" + b.name + "' mesh", b.mesh);
@@ -157,14 +194,28 @@ void AddSceneParticles(const Scene& s, GranularWorld& w)
     }
 }
 
+DriverRegistry WheelDrivers(const WheelSpec& w)
+{
+    DriverRegistry r = MakeBuiltinDriverRegistry();
+    if (!w.driverLibrary.empty()) LoadDriverLibrary(w.driverLibrary, &r, nullptr);
+    return r;
+}
+
+JointDriverRegistry JointDrivers(const JointSpec& j)
+{
+    JointDriverRegistry r = MakeBuiltinJointDriverRegistry();
+    if (!j.driverLibrary.empty()) LoadDriverLibrary(j.driverLibrary, nullptr, &r);
+    return r;
+}
+
 void ValidatePlugins(const Scene& s, bool loadLibraries)
 {
-    // A plugin library's model can be checked only by loading it, which runs its code.
+    // A plugin library's model or driver can be checked only by loading it, which runs its code.
     if (loadLibraries || s.pluginLibrary.empty()) MakeContactModel(s);
-    const JointDriverRegistry joints = MakeBuiltinJointDriverRegistry();
     for (const auto& j : s.joints)
-        if (!j.driver.empty())
+        if (!j.driver.empty() && (loadLibraries || j.driverLibrary.empty()))
         {
+            const JointDriverRegistry joints = JointDrivers(j);
             if (!joints.Has(j.driver))
             {
                 std::string known;
@@ -177,11 +228,11 @@ void ValidatePlugins(const Scene& s, bool loadLibraries)
             const std::string where = j.driverWhere + ": joint '" + j.name + "' driver.settings";
             WithContext(where, [&] { return joints.Create(j.driver, PluginSettings(where, values)); });
         }
-    if (s.wheel)
+    if (s.wheel && (loadLibraries || s.wheel->driverLibrary.empty()))
     {
         std::map<std::string, std::string> values(s.wheel->driverSettings.begin(),
                                                   s.wheel->driverSettings.end());
-        const DriverRegistry registry = MakeBuiltinDriverRegistry();
+        const DriverRegistry registry = WheelDrivers(*s.wheel);
         if (!registry.Has(s.wheel->driver))
         {
             std::string known;

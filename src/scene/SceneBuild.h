@@ -2,6 +2,9 @@
 // contact model, walls and listed particles. Template and material ids follow the scene's order.
 #pragma once
 
+#include "core/TriangleMesh.h"
+#include "coupling/JointDriver.h"
+#include "coupling/WheelDriver.h"
 #include "granular/World.h"
 #include "scene/Scene.h"
 
@@ -29,6 +32,15 @@ void ValidatePlugins(const Scene& s, bool loadLibraries = true);
 /// Loads every mesh file the scene names (walls, wheel, ground, bodies), so that `grit check` refuses
 /// an unreadable or empty one as a run would, naming the scene file and the key.
 void ValidateMeshes(const Scene& s);
+/// The wheel drivers a scene's wheel may name: the built-ins, and those of its driver library.
+DriverRegistry WheelDrivers(const WheelSpec& w);
+/// The joint drivers a joint may name: the built-ins, and those of its driver library.
+JointDriverRegistry JointDrivers(const JointSpec& j);
+/// The wheel's mesh as the rig uses it (scaled by wheel.mesh_scale), refused when wheel.radius
+/// or wheel.width does not match it: the radius must lie between 0.8 and 1.01 of the mesh's
+/// largest distance from the axle (lugs may stand above the rim) and the width within 2 % of
+/// its extent along the axle. A CAD file in millimetres is off by 1000.
+TriangleMesh LoadWheelMesh(const Scene& s);
 TemplateId TemplateIndex(const Scene& s, const std::string& name);
 const ScaleDistribution* FindDistribution(const Scene& s, const std::string& name);
 

@@ -112,7 +112,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
         rs.radius = ws.radius;
         rs.width = ws.width;
         rs.maxMotorTorque = ws.maxMotorTorque;
-        mWheelMesh = LoadMesh(ws.mesh);
+        mWheelMesh = LoadWheelMesh(mScene);
         rs.mass = ws.mass;
         if (ws.density > 0 || ws.inertiaFrom == "mesh")
         {
@@ -138,7 +138,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
                                                                   ? Vec3(0, 0, rs.start.z())
                                                                   : mScene.solver.rigidOrigin);
         std::map<std::string, std::string> values(ws.driverSettings.begin(), ws.driverSettings.end());
-        auto driver = MakeBuiltinDriverRegistry().Create(
+        auto driver = WheelDrivers(ws).Create(
             ws.driver, PluginSettings(ws.driverWhere + ": wheel.driver.settings", values));
         mRig = std::make_unique<WheelRig>(*mSoil, *mRigid, mWheelMesh, mSoil->Materials().Find(ws.material),
                                           rs, std::move(driver));
@@ -211,7 +211,6 @@ void Simulation::BuildBodies()
             if (sc.bodies[k].name == name) return mBodies[k];
         Fail(sc.file, ": joints: no body '", name, "'");
     };
-    const JointDriverRegistry drivers = MakeBuiltinJointDriverRegistry();
     std::optional<RigidBodyId> world; // one static body shared by every joint that names "world"
     for (const JointSpec& j : sc.joints)
     {
@@ -236,7 +235,8 @@ void Simulation::BuildBodies()
         mJointB.push_back(d.b);
         std::map<std::string, std::string> values(j.driverSettings.begin(), j.driverSettings.end());
         mJointDrivers.push_back(
-            j.driver.empty() ? nullptr : drivers.Create(j.driver, PluginSettings(j.driverWhere, values)));
+            j.driver.empty() ? nullptr
+                             : JointDrivers(j).Create(j.driver, PluginSettings(j.driverWhere, values)));
     }
     mBullet = std::make_unique<BulletBodies>(*mRigid);
     mCoupling = std::make_unique<BodyCoupling>(*mSoil, *mBullet);

@@ -9,6 +9,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 import h5py
+str_attr = lambda v: v.decode() if isinstance(v, bytes) else v  # VL str, or bytes from older files
 
 
 def fail(msg):
@@ -24,7 +25,9 @@ def main():
                   "rayleigh_fraction", "status"]:
             if a not in f.attrs:
                 fail("root attribute '%s' missing" % a)
-        if f.attrs["status"].decode() != "finished":
+        if not isinstance(f.attrs["status"], str):
+            fail("status is %r, not a variable-length UTF-8 string" % type(f.attrs["status"]))
+        if str_attr(f.attrs["status"]) != "finished":
             fail("status is %r" % f.attrs["status"])
         # A finished run says where the soil's time went and how often its lists were rebuilt.
         phases = ["phase_integrate_s", "phase_rebuild_s", "phase_pairs_s", "phase_walls_s", "phase_reduce_s"]
@@ -34,10 +37,10 @@ def main():
         if not (f.attrs["neighbour_rebuilds"] >= 1 and all(f.attrs[a] >= 0 for a in phases)
                 and sum(f.attrs[a] for a in phases) <= f.attrs["wall_time_s"]):
             fail("phase times or rebuild count out of range")
-        if not f.attrs["scene"].decode().startswith("grit: 1"):
+        if not str_attr(f.attrs["scene"]).startswith("grit: 1"):
             fail("the scene attribute does not hold the resolved scene")
         ts = f["timeseries"]
-        columns = ts.attrs["columns"].decode().split(",")
+        columns = str_attr(ts.attrs["columns"]).split(",")
         need = ["time", "kinetic_energy", "contacts"]
         if wheel:
             need += ["wheel_x", "wheel_z", "wheel_qw", "wheel_vx", "wheel_wy", "net_traction", "gross_traction",
@@ -51,6 +54,17 @@ def main():
         for c in columns:
             if len(ts[c]) != n:
                 fail("column %s has %d records, time has %d" % (c, len(ts[c]), n))
+        # Every column says its SI unit; the traction columns say their sign rules (Eqs. 15, 16).
+        units = {"time": "s", "kinetic_energy": "J", "contacts": "1", "wheel_x": "m", "wheel_qw": "1",
+                 "wheel_vx": "m/s", "wheel_wy": "rad/s", "net_traction": "N", "gross_traction": "N",
+                 "sinkage": "m", "slip": "1", "motor_torque": "N m"}
+        for c in columns:
+            u = ts[c].attrs.get("units")
+            u = u.decode() if isinstance(u, bytes) else u
+            if not u or (c in units and u != units[c]):
+                fail("column %s has units %r, expected %r" % (c, u, units.get(c, "an SI unit")))
+        if wheel and "Eq. 15" not in str(ts["net_traction"].attrs.get("description", "")):
+            fail("net_traction has no description naming its sign rule (Eq. 15)")
         t = ts["time"][:]
         if not all(t[k] < t[k + 1] for k in range(n - 1)):
             fail("time is not increasing")
@@ -66,6 +80,8 @@ def main():
             for name, shape in shapes.items():
                 if g[name].shape != shape:
                     fail("%s/%s has shape %s, expected %s" % (s, name, g[name].shape, shape))
+                if "units" not in g[name].attrs:
+                    fail("%s/%s has no units" % (s, name))
             if wheel:
                 v = g["meshes/wheel/vertices"]
                 if v.shape[1] != 3 or f["meshes/wheel/triangles"].shape[1] != 3:

@@ -25,9 +25,10 @@ grep -q "grit.lock" <<<"$msg" || { echo "message does not name the lock: $msg"; 
 [ ! -e "$work/out/grit.lock" ] || { echo "the lock outlived its run"; exit 1; }
 /usr/bin/python3 - "$work/out/result.h5" <<'PY'
 import sys, h5py
+str_attr = lambda v: v.decode() if isinstance(v, bytes) else v  # VL str, or bytes from older files
 with h5py.File(sys.argv[1], "r") as f:
     n = len(f["timeseries"]["time"])
-    status = f.attrs["status"].decode()
+    status = str_attr(f.attrs["status"])
     assert n > 1, "no records"
     assert status.startswith("interrupted"), status
     print("first run: %d records readable, status %r" % (n, status))

@@ -19,9 +19,10 @@ check_failed() { # folder, message, exit code
     grep -q "keeps its first" <<<"$msg" || { echo "message does not say what is kept: $msg"; exit 1; }
     /usr/bin/python3 - "$dir/result.h5" "$work/ref/result.h5" <<'PY'
 import sys, h5py, numpy as np
+str_attr = lambda v: v.decode() if isinstance(v, bytes) else v  # VL str, or bytes from older files
 with h5py.File(sys.argv[1], "r") as f, h5py.File(sys.argv[2], "r") as r:
     n = len(f["timeseries"]["time"])
-    status = f.attrs["status"].decode()
+    status = str_attr(f.attrs["status"])
     assert 100 <= n < len(r["timeseries"]["time"]), n
     assert status.startswith("failed: cannot write"), status
     for c in r["timeseries"]:
@@ -35,8 +36,9 @@ resume_and_compare() { # folder
     "$grit" run "${args[@]}" --resume "$dir/checkpoint.h5" > /dev/null
     /usr/bin/python3 - "$dir/result.h5" "$work/ref/result.h5" <<'PY'
 import sys, h5py, numpy as np
+str_attr = lambda v: v.decode() if isinstance(v, bytes) else v  # VL str, or bytes from older files
 with h5py.File(sys.argv[1], "r") as f, h5py.File(sys.argv[2], "r") as r:
-    assert f.attrs["status"].decode() == "finished", f.attrs["status"]
+    assert str_attr(f.attrs["status"]) == "finished", f.attrs["status"]
     for c in r["timeseries"]:
         assert np.array_equal(f["timeseries"][c][:], r["timeseries"][c][:]), c
     print("resumed to the end: %d records, equal to the reference bit for bit" % len(f["timeseries"]["time"]))

@@ -62,6 +62,12 @@ if nm -D --undefined-only "$work/plugin/liblinear_spring.so" | grep -i grit; the
 fi
 "$src/tests/scripts/plugin_run.sh" "$work/prefix/bin/grit" "$work/plugin/liblinear_spring.so" "$src/tests/scenes" \
   "$work/plugin-run" | tail -1
+# Driver plugins built out of tree, run by the installed grit against its built-in drivers.
+cmake -S "$src/examples/plugin_slip_driver" -B "$work/driver" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_BUILD_TYPE=Release >"$work/driver.log" 2>&1 || { cat "$work/driver.log"; exit 1; }
+cmake --build "$work/driver" >>"$work/driver.log" 2>&1 || { tail -30 "$work/driver.log"; exit 1; }
+"$src/tests/scripts/driver_plugin_run.sh" "$work/prefix/bin/grit" "$work/driver/libslip_driver.so" "$src" \
+  "$work/driver-run"
 # grit as a subproject: configuring it must not set the host's CMAKE_BUILD_TYPE.
 mkdir -p "$work/host"
 cat >"$work/host/CMakeLists.txt" <<CM

@@ -15,11 +15,12 @@ kill -9 "$pid"
 wait "$pid" 2>/dev/null || true
 /usr/bin/python3 - "$work/result.h5" <<'PY'
 import sys, h5py
+str_attr = lambda v: v.decode() if isinstance(v, bytes) else v  # VL str, or bytes from older files
 with h5py.File(sys.argv[1], "r") as f:
     ts = f["timeseries"]
     n = len(ts["time"])
     lengths = {len(ts[c]) for c in ts}
-    status = f.attrs["status"].decode()
+    status = str_attr(f.attrs["status"])
     assert n > 1, "no flushed records survived the kill"
     assert (n - 1) % 5000 == 0, "records are not whole flushes: %d" % n
     assert lengths == {n}, "columns differ in length after the kill: %s" % lengths

@@ -15,7 +15,7 @@ warn=$("$grit" run "$src/tests/scenes/chung_ooi_3_restitution.yaml" -o "$work/co
 # The result names the commit the binary was built from (found at build time, not configure time:
 # a build after a commit once kept naming the commit it was configured at).
 if head=$(git -C "$src" rev-parse --short=12 HEAD 2>/dev/null); then
-  recorded=$(/usr/bin/python3 -c "import h5py, sys; print(h5py.File(sys.argv[1], 'r').attrs['git_commit'].decode())"              "$work/drop/result.h5")
+  recorded=$(/usr/bin/python3 -c "import h5py, sys; v = h5py.File(sys.argv[1], 'r').attrs['git_commit']; print(v.decode() if isinstance(v, bytes) else v)"              "$work/drop/result.h5")
   [ "${recorded%-dirty}" = "$head" ] || { echo "git_commit is '$recorded', the source tree is at $head"; exit 1; }
 fi
 "$grit" run "$src/tests/scenes/wheel_rest.yaml" -o "$work/wheel" --quiet --set variables.bed_dir="$work/beds" \
@@ -57,7 +57,7 @@ set -e
 
 # grit --version names the version and the commit the results record.
 ver=$("$grit" --version)
-commit=$(/usr/bin/python3 -c "import h5py, sys; print(h5py.File(sys.argv[1], 'r').attrs['git_commit'].decode())" "$work/drop/result.h5")
+commit=$(/usr/bin/python3 -c "import h5py, sys; v = h5py.File(sys.argv[1], 'r').attrs['git_commit']; print(v.decode() if isinstance(v, bytes) else v)" "$work/drop/result.h5")
 [[ "$ver" == "grit "*"(commit $commit)" ]] || { echo "grit --version: '$ver', results record '$commit'"; exit 1; }
 
 # grit check counts the warnings it printed on its summary line.

@@ -29,8 +29,9 @@ done
 "$grit" run "${args[@]}" -o "$work/whole" > /dev/null
 /usr/bin/python3 - "$work/whole/result.h5" "$work/split/result.h5" <<'PY'
 import sys, h5py
+str_attr = lambda v: v.decode() if isinstance(v, bytes) else v  # VL str, or bytes from older files
 a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
-assert b.attrs["status"].decode() == "finished", b.attrs["status"]
+assert str_attr(b.attrs["status"]) == "finished", b.attrs["status"]
 for c in a["timeseries"]:
     x, y = a["timeseries"][c][:], b["timeseries"][c][:]
     assert len(x) == len(y) and (x == y).all(), "column %s differs after SIGTERM and resume" % c

@@ -341,3 +341,27 @@ TEST_CASE("Checking a scene runs no code of a plugin library it names, unless as
     CHECK(std::filesystem::exists(marker));
     unsetenv("GRIT_TEST_SIDE_EFFECT");
 }
+
+TEST_CASE("A surface energy that Hertz-Mindlin would ignore is refused where it was given", "[scene]")
+{
+    // The sand-sand pair is the second under pairs; the minimal scene names hertz_mindlin.
+    const std::string cohesive = Variant(
+        "  - {materials: [sand, sand], restitution: 0.5, static_friction: 0.5, rolling_friction: 0.0}",
+        "  - {materials: [sand, sand], restitution: 0.5, static_friction: 0.5, rolling_friction: 0.0,\n"
+        "     surface_energy: 2.5}");
+    CHECK_THAT(ErrorOf(cohesive), Catch::Contains("scene.yaml:9:22: pairs.1.surface_energy = 2.5") &&
+                                      Catch::Contains("would be ignored") &&
+                                      Catch::Contains("hertz_mindlin_jkr"));
+    // The same with JKR or auto is what the user meant; on a pair nothing uses it is harmless.
+    const auto dir = ScratchDir("surface-energy");
+    const std::string file = WriteText(dir, "scene.yaml", cohesive);
+    CHECK_NOTHROW(LoadScene(file, {"contact_model={name: auto}"}));
+    CHECK_NOTHROW(LoadScene(file, {"contact_model={name: hertz_mindlin_jkr}"}));
+    CHECK_NOTHROW(
+        LoadScene(WriteText(dir, "unused.yaml", kMinimalScene),
+                  {"materials.clay={youngs_modulus: 1e7, poisson_ratio: 0.3, density: 2000}",
+                   "pairs=[{materials: [sand, steel], restitution: 0.5, static_friction: 0.5, "
+                   "rolling_friction: 0.0}, {materials: [sand, sand], restitution: 0.5, static_friction: "
+                   "0.5, rolling_friction: 0.0}, {materials: [clay, clay], restitution: 0.5, "
+                   "static_friction: 0.5, rolling_friction: 0.0, surface_energy: 3}]"}));
+}

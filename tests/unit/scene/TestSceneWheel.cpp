@@ -7,6 +7,8 @@
 #include "scene/Simulation.h"
 
 #include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
 
 using namespace grit;
 using namespace grit::test;
@@ -96,4 +98,38 @@ TEST_CASE("grit check's mesh validation loads each mesh and names the scene and 
     const Scene s = LoadScene(scene, {"wheel.mesh=" + junk});
     CHECK_THROWS_WITH(ValidateMeshes(s),
                       Catch::Contains("tiny_rig.yaml: wheel.mesh: mesh file '" + junk + "'"));
+}
+
+TEST_CASE("A wheel radius or width that does not match its mesh is refused, naming the key and the mesh",
+          "[scene]")
+{
+    const auto dir = ScratchDir("wheel-mesh-size");
+    const std::string scene = GRIT_SOURCE_DIR "/tests/data/tiny_rig.yaml";
+    const std::string beds = "variables.bed_dir=" + (dir / "beds").string();
+    CHECK_NOTHROW(ValidateMeshes(LoadScene(scene, {beds})));
+    CHECK_THROWS_WITH(ValidateMeshes(LoadScene(scene, {beds, "wheel.radius=0.2"})),
+                      Catch::Contains("wheel.radius = 0.2 m does not match the mesh") &&
+                          Catch::Contains("whose vertices reach 0.267"));
+    CHECK_THROWS_WITH(ValidateMeshes(LoadScene(scene, {beds, "wheel.width=0.3"})),
+                      Catch::Contains("wheel.width = 0.3 m does not match") && Catch::Contains("0.1699"));
+    // The same wheel from a CAD file in millimetres: refused as it is, right with mesh_scale.
+    std::ifstream in(GRIT_SOURCE_DIR "/meshes/wheel_smooth.obj");
+    std::ofstream out(dir / "wheel_mm.obj");
+    for (std::string line; std::getline(in, line);)
+    {
+        if (line.rfind("v ", 0) == 0)
+        {
+            std::istringstream v(line.substr(2));
+            double x, y, z;
+            v >> x >> y >> z;
+            out << "v " << 1000 * x << " " << 1000 * y << " " << 1000 * z << "\n";
+        }
+        else
+            out << line << "\n";
+    }
+    out.close();
+    const std::string mm = "wheel.mesh=" + (dir / "wheel_mm.obj").string();
+    CHECK_THROWS_WITH(ValidateMeshes(LoadScene(scene, {beds, mm})),
+                      Catch::Contains("reach 267") && Catch::Contains("wheel.mesh_scale"));
+    CHECK_NOTHROW(ValidateMeshes(LoadScene(scene, {beds, mm, "wheel.mesh_scale=0.001"})));
 }
