@@ -174,3 +174,11 @@ add_test(NAME app.run_report
 add_test(NAME app.summarize
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/summarize_test.sh $<TARGET_FILE:grit> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/summarize-test)
+# The resting wheel with two soil steps per rigid step (solver.soil_substeps): its weight still
+# carried within 1 %. (Its horizontal force at rest, which the carriage holds, is statically
+# indeterminate after the drop and is not compared.)
+add_test(NAME scene.wheel_rest_soil_substeps_2
+  COMMAND grit test ${CMAKE_CURRENT_SOURCE_DIR}/scenes/wheel_rest.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/substep-tests
+          --set variables.bed_dir=${CMAKE_CURRENT_BINARY_DIR}/scene-tests/beds --set solver.soil_substeps=2
+          --set output.timeseries_every=2
+          --set "expect=[{name: wheel weight carried, quantity: vertical_force, stat: mean, time: [0.8, 1.4], value: 980.33, tolerance: 0.01}]")

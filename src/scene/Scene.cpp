@@ -493,6 +493,8 @@ void ReadSolver(const SceneReader& root, Scene& s)
         v.endTime = r.Number("max_time", Range::Positive(), "s");
     }
     v.threads = int(r.Integer("threads", 0, 1024, 0));
+    v.soilSubsteps = r.Integer("soil_substeps", 1, 100000, 1);
+    if (const SceneNode* n = r.Node().Find("soil_substeps")) v.soilSubstepsWhere = n->Where();
     v.skin = r.Number("skin", Range::NonNegative(), "m", 0.0);
     v.maxInitialOverlap = r.Number("max_initial_overlap", Range::NonNegative(), "", 0.1);
     v.maxSpeed = r.Number("max_speed", Range::NonNegative(), "m/s", -1.0);
@@ -664,6 +666,19 @@ Scene ReadScene(const SceneNode& tree, const std::string& file)
     ReadBodies(root, s);
     ReadSolver(root, s);
     ReadOutput(root, s);
+    // Records, snapshots and checkpoints fall between coupled steps, which are soil_substeps soil
+    // steps long: their intervals must be multiples of it.
+    if (s.solver.soilSubsteps > 1)
+        for (const auto& [key, every] :
+             {std::pair<const char*, long>{"timeseries_every", s.output.timeseriesEvery},
+              {"snapshot_every", s.output.snapshotEvery},
+              {"checkpoint_every", s.output.checkpointEvery}})
+            if (every % s.solver.soilSubsteps != 0)
+                Fail(s.solver.soilSubstepsWhere, ": solver.soil_substeps = ", s.solver.soilSubsteps,
+                     ": output.", key, " = ", every,
+                     " steps is not a multiple of it (records, snapshots and checkpoints fall "
+                     "between coupled steps); give output.",
+                     key, " a multiple of ", s.solver.soilSubsteps);
     if (root.Has("expect")) ReadExpects(root, s);
     root.Finish();
     if (s.particles.empty() && !s.bed && s.bodies.empty())

@@ -138,6 +138,8 @@ struct SolverSpec
     Real endTime = 0;              ///< s (0: not by time)
     std::optional<Real> endWheelX; ///< stop when the wheel centre passes this x, m
     int threads = 0;               ///< 0: all available
+    long soilSubsteps = 1;         ///< soil steps per rigid step (CoupledStepper), >= 1
+    std::string soilSubstepsWhere; ///< file:line:col of solver.soil_substeps
     Real skin = 0;                 ///< m, 0: the engine's default
     Real maxInitialOverlap = 0.1;  ///< largest overlap at the start / the smaller radius (0: any)
     Real maxSpeed = -1;            ///< m/s: a faster particle means the run blew up (0: unbounded, < 0: auto)

@@ -156,6 +156,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
         mStepper = mOwnStepper.get();
     }
     mStepper->AddListener(this);
+    mStepper->SetSubsteps(std::size_t(mScene.solver.soilSubsteps));
 }
 
 Simulation::~Simulation() = default;

@@ -365,3 +365,13 @@ TEST_CASE("A surface energy that Hertz-Mindlin would ignore is refused where it 
                    "0.5, rolling_friction: 0.0}, {materials: [clay, clay], restitution: 0.5, "
                    "static_friction: 0.5, rolling_friction: 0.0, surface_energy: 3}]"}));
 }
+
+TEST_CASE("solver.soil_substeps needs output intervals that are multiples of it", "[scene]")
+{
+    // The minimal scene records every 5 steps.
+    CHECK_THAT(
+        ErrorOf(kMinimalScene, {"solver.soil_substeps=3"}),
+        Catch::Contains("solver.soil_substeps = 3: output.timeseries_every = 5 steps is not a multiple"));
+    const auto dir = ScratchDir("substeps");
+    CHECK_NOTHROW(LoadScene(WriteText(dir, "scene.yaml", kMinimalScene), {"solver.soil_substeps=5"}));
+}
