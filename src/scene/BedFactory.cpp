@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 namespace grit
 {
@@ -298,8 +299,27 @@ void RequireSameBed(const Scene& s, const SavedBed& bed, const std::string& reme
     Require(bed.builder == kBedBuilder, s.file, ": bed.file: '", b.file, "' was built by bed builder ",
             bed.builder, " (0: from before versions were recorded); this grit's builder is ", kBedBuilder,
             " and builds another bed from the same section (docs/scenes.md, \"The bed factory\"); ", remedy);
-    Require(bed.section == b.sectionText, s.file, ": bed.file: '", b.file,
-            "' was built from a different 'bed' section; ", remedy);
+    if (bed.section != b.sectionText)
+    {
+        // Name the first line that differs, so the user sees what changed.
+        std::istringstream saved(bed.section), now(b.sectionText);
+        std::string a, c;
+        int line = 0;
+        while (true)
+        {
+            ++line;
+            const bool moreA = bool(std::getline(saved, a)), moreC = bool(std::getline(now, c));
+            if (!moreA && !moreC) break;
+            if (!moreA) a = "(nothing)";
+            if (!moreC) c = "(nothing)";
+            if (a != c) break;
+        }
+        Fail(
+            s.file, ": bed.file: '", b.file,
+            "' was built from another bed: what shapes it (the 'bed' section, "
+            "gravity, its materials, their pairs, template, distribution and contact model) differs at line ",
+            line, " of its description: saved '", a, "', this scene '", c, "'; ", remedy);
+    }
 }
 
 SavedBed ObtainBed(const Scene& s, const std::function<void(const std::string&)>& progress)

@@ -330,6 +330,35 @@ void ReadBed(const SceneReader& root, Scene& s)
     gs << s.gravity.x() << " " << s.gravity.y() << " " << s.gravity.z();
     g.scalar = gs.str();
     section.map.emplace_back("gravity", g);
+    // Everything else that shapes the settled bed: its two materials, the pairs among them, its
+    // template and size distribution, and the contact law. A bed settled under other values is
+    // another bed (a changed friction packs differently), so it does not match.
+    const SceneNode& top = root.Node();
+    SceneNode materials;
+    materials.kind = SceneNode::Kind::Map;
+    for (const std::string& name : {b.material, b.wallMaterial})
+        if (const SceneNode* m = top.Find("materials") ? top.Find("materials")->Find(name) : nullptr)
+            if (!materials.Find(name)) materials.map.emplace_back(name, *m);
+    section.map.emplace_back("shaped_by_materials", materials);
+    SceneNode pairs;
+    pairs.kind = SceneNode::Kind::Sequence;
+    if (const SceneNode* list = top.Find("pairs"))
+        for (const SceneNode& p : list->seq)
+            if (const SceneNode* names = p.Find("materials"); names && names->seq.size() == 2)
+            {
+                const auto in = [&](const SceneNode& n)
+                { return n.scalar == b.material || n.scalar == b.wallMaterial; };
+                if (in(names->seq[0]) && in(names->seq[1])) pairs.seq.push_back(p);
+            }
+    section.map.emplace_back("shaped_by_pairs", pairs);
+    if (const SceneNode* t = top.Find("templates") ? top.Find("templates")->Find(b.templateName) : nullptr)
+        section.map.emplace_back("shaped_by_template", *t);
+    if (!b.distribution.empty())
+        if (const SceneNode* d =
+                top.Find("distributions") ? top.Find("distributions")->Find(b.distribution) : nullptr)
+            section.map.emplace_back("shaped_by_distribution", *d);
+    if (const SceneNode* c = top.Find("contact_model"))
+        section.map.emplace_back("shaped_by_contact_model", *c);
     b.sectionText = EmitScene(section);
     s.bed = b;
 }

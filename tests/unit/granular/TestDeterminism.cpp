@@ -1,9 +1,9 @@
 // The same scene gives bitwise identical state at any thread count.
 #include "Helpers.h"
 #include "core/Parallel.h"
-#include "granular/MeshWall.h"
 #include "granular/BedFill.h"
 #include "granular/Gemm.h"
+#include "granular/MeshWall.h"
 
 #include <catch2/catch.hpp>
 

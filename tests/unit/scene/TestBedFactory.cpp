@@ -109,7 +109,19 @@ TEST_CASE("A saved bed is reused, and one built from another bed section is refu
     CHECK(loaded.orientation.size() == built.orientation.size());
     CHECK(loaded.surface == built.surface);
     const Scene other = LoadScene(BedScene(dir, 1, 1), {"bed.seed=5"});
-    CHECK_THROWS_WITH(ObtainBed(other), Catch::Contains("different 'bed' section"));
+    CHECK_THROWS_WITH(ObtainBed(other), Catch::Contains("was built from another bed") &&
+                                            Catch::Contains("this scene 'seed: 5'"));
+    // What shapes the bed beyond its section is part of what it is: the grains' friction, their
+    // stiffness, the contact law. A bed settled under other values is refused, naming the change.
+    for (const std::string& change :
+         {std::string("pairs.1.static_friction=0.3"), std::string("materials.sand.youngs_modulus=5e7"),
+          std::string("contact_model={name: hertz_mindlin, settings: {normal_tension: clip}}")})
+    {
+        CAPTURE(change);
+        CHECK_THROWS_WITH(ObtainBed(LoadScene(BedScene(dir, 1, 1), {change})),
+                          Catch::Contains("was built from another bed") &&
+                              Catch::Contains("differs at line"));
+    }
     // A bed from another version of the builder is refused, by name, even from the same section.
     SavedBed old = built;
     old.builder = kBedBuilder - 1;
