@@ -3,6 +3,7 @@
 #include "grit/Run.h"
 #include "grit/Version.h"
 
+#include "ApiConvert.h"
 #include "ApiGuard.h"
 #include "app/Runner.h"
 #include "core/Error.h"
@@ -27,7 +28,7 @@ Mesh ReadMesh(const std::string& path, double scale)
             const TriangleMesh m = LoadMesh(path, t);
             Mesh out;
             for (const Vec3& v : m.vertices)
-                out.vertices.push_back({v.x(), v.y(), v.z()});
+                out.vertices.push_back(Out(v));
             out.triangles = m.triangles;
             return out;
         });

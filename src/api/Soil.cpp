@@ -2,6 +2,7 @@
 // call checks its handles and turns the engine's errors into grit::Error.
 #include "grit/Soil.h"
 
+#include "ApiConvert.h"
 #include "ApiGuard.h"
 #include "BuiltinPlugins.h"
 #include "core/Parallel.h"
@@ -21,23 +22,6 @@ namespace grit
 {
 namespace
 {
-
-Vec3 In(const Vector3& v)
-{
-    return Vec3(v.x, v.y, v.z);
-}
-Vector3 Out(const Vec3& v)
-{
-    return {v.x(), v.y(), v.z()};
-}
-Quat In(const Quaternion& q)
-{
-    return Quat(q.w, q.x, q.y, q.z);
-}
-Quaternion Out(const Quat& q)
-{
-    return {q.w(), q.x(), q.y(), q.z()};
-}
 
 std::uint32_t NextSoilId()
 {
@@ -74,8 +58,7 @@ public:
         for (Body& b : bodies)
         {
             b.x += b.v * dt;
-            const Real angle = b.w.norm() * dt;
-            if (angle > 0) b.q = (Quat(Eigen::AngleAxis<Real>(angle, b.w.normalized())) * b.q).normalized();
+            if (b.w.norm() * dt > 0) b.q = TurnedAt(b.q, b.w, dt).normalized();
         }
     }
 };
@@ -147,13 +130,15 @@ struct Soil::Impl
         }
         started = true;
     }
-    /// One coupled step of `steps` soil steps: the bodies move on at their velocities, and their
-    /// wrenches are the averages over the soil steps.
-    void Run(std::size_t steps)
+    /// One coupled step of `steps` soil steps, or with `duration` > 0 (s) of as many as fill it in
+    /// whole steps (at least one; the time step is fixed first): the bodies move on at their
+    /// velocities, and their wrenches are the averages over the soil steps.
+    void Run(std::size_t steps, Real duration = 0)
     {
-        Require(steps >= 1, "grit::Soil: at least one step");
+        Require(steps >= 1 || duration > 0, "grit::Soil: at least one step");
         ScopedThreadCount threads(settings.threads);
         Start();
+        if (duration > 0) steps = std::size_t(std::max<Real>(1, std::round(duration / world->TimeStep())));
         stepper->SetSubsteps(steps);
         stepper->Step();
     }
@@ -198,9 +183,7 @@ Soil Soil::FromScene(const std::string& path, const std::vector<std::string>& ov
             AddSceneWalls(scene, *s.world);
             // The bin's walls, as a scene run has them (Simulation).
             if (scene.bed)
-                for (auto& w : MakeBoxWalls(
-                         scene.bed->lo, Vec3(scene.bed->hi.x(), scene.bed->hi.y(), scene.bed->hi.z() + 10.0),
-                         s.world->Materials().Find(scene.bed->wallMaterial), false))
+                for (auto& w : BinWalls(*scene.bed, s.world->Materials().Find(scene.bed->wallMaterial)))
                     s.world->AddWall(std::move(w));
             s.settings.gravity = Out(scene.gravity);
             s.settings.timeStep = scene.solver.timeStep;
@@ -383,12 +366,7 @@ void Soil::Advance(double duration)
         {
             Require(duration > 0 && std::isfinite(duration),
                     "grit::Soil::Advance: duration must be > 0 s, got ", duration);
-            {
-                ScopedThreadCount threads(mImpl->settings.threads);
-                mImpl->Start();
-            }
-            const Real steps = std::round(duration / mImpl->world->TimeStep());
-            mImpl->Run(std::size_t(std::max<Real>(1, steps)));
+            mImpl->Run(0, duration);
         });
 }
 

@@ -221,18 +221,8 @@ RunOutcome RunScene(const RunOptions& opt)
         priorWall = priorWallKnown ? cp.wallSeconds : 0.0;
         result = std::make_unique<ResultFile>(out.resultPath, sim.Columns(), cp.records, sim.StepCount());
         // The rows before the checkpoint come back from the result file for the summary.
-        h5::File f(out.resultPath, h5::Mode::ReadOnly);
-        h5::Handle ts = h5::OpenGroup(f.Id(), "timeseries");
-        std::vector<std::vector<Real>> cols;
-        for (const auto& c : sim.Columns())
-            cols.push_back(h5::ReadReal(ts.Id(), c));
-        for (std::size_t r = 0; r < cp.records; ++r)
-        {
-            row.clear();
-            for (const auto& c : cols)
-                row.push_back(c[r]);
-            out.table.rows.push_back(row);
-        }
+        out.table.rows =
+            ReadTimeseries(h5::File(out.resultPath, h5::Mode::ReadOnly), sim.Columns(), cp.records).rows;
     }
     else
     {

@@ -9,7 +9,6 @@
 
 #include <cstdio>
 #include <cstring>
-#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -93,23 +92,12 @@ int SummarizeMain(int argc, char** argv)
     {
         h5::File f(path, h5::Mode::ReadOnly);
         Require(h5::Exists(f.Id(), "timeseries"), path, ": no timeseries: not a grit result");
-        h5::Handle ts(H5Gopen2(f.Id(), "timeseries", H5P_DEFAULT), H5Gclose);
-        Table t;
-        t.columns = Split(h5::GetAttrString(ts.Id(), "columns"));
-        std::vector<std::vector<Real>> data;
-        for (const auto& c : t.columns)
-            data.push_back(h5::ReadReal(ts.Id(), c));
-        const std::size_t n = data.empty() ? 0 : data[0].size();
-        for (std::size_t r = 0; r < n; ++r)
-        {
-            std::vector<Real> row;
-            for (const auto& d : data)
-                row.push_back(r < d.size() ? d[r] : std::numeric_limits<Real>::quiet_NaN());
-            t.rows.push_back(row);
-        }
+        const std::string columns = h5::GetAttrString(h5::OpenGroup(f.Id(), "timeseries").Id(), "columns");
+        const Table t = ReadTimeseries(f, Split(columns));
+        const std::size_t n = t.rows.size();
         if (!given && h5::Exists(f.Id(), "summary"))
         {
-            h5::Handle s(H5Gopen2(f.Id(), "summary", H5P_DEFAULT), H5Gclose);
+            h5::Handle s = h5::OpenGroup(f.Id(), "summary");
             if (h5::HasAttr(s.Id(), "window_by"))
             {
                 w.by = h5::GetAttrString(s.Id(), "window_by");
@@ -118,7 +106,7 @@ int SummarizeMain(int argc, char** argv)
             }
         }
         Require(t.Column(w.by) >= 0, path, ": --window ", w.by,
-                ": no such timeseries column (columns: ", h5::GetAttrString(ts.Id(), "columns"), ")");
+                ": no such timeseries column (columns: ", columns, ")");
         const std::vector<SummaryEntry> entries = SummarizeColumns(t, t.columns, w);
         std::printf("# %s: %s in [%.10g, %.10g] %s, %zu records of %zu\n", path.c_str(), w.by.c_str(), w.lo,
                     w.hi, ColumnUnit(w.by).c_str(), entries.empty() ? std::size_t(0) : entries[0].samples, n);

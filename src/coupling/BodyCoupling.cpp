@@ -32,9 +32,7 @@ void BodyCoupling::PlaceMeshes(Real ahead)
         }
         // Rigid motion at constant velocities over `ahead`: what the rigid step will do, to first
         // order, while the soil takes its substeps.
-        const Real angle = w.norm() * ahead;
-        const Quat turned = angle > 0 ? Quat(Eigen::AngleAxis<Real>(angle, w.normalized())) * q : q;
-        c.mesh->SetPose(x + v * ahead, turned, v, w);
+        c.mesh->SetPose(x + v * ahead, TurnedAt(q, w, ahead), v, w);
     }
 }
 

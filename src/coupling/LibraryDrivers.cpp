@@ -73,41 +73,15 @@ int RegisterWheel(void* registry, const grit_wheel_driver_type* type)
 {
     if (!type || !type->name || !type->create || !type->destroy || !type->command) return 1;
     if (type->state_size && (!type->save_state || !type->load_state)) return 1;
-    const grit_wheel_driver_type t = *type;
-    try
-    {
-        static_cast<DriverRegistry*>(registry)->Register(
-            t.name, t.description ? t.description : "",
-            [t](const PluginSettings& s) -> std::unique_ptr<WheelDriver> {
-                return std::make_unique<LibraryWheelDriver>(
-                    t, CreatePluginObject(t.create, t.destroy, s, t.name));
-            });
-    }
-    catch (const std::exception&)
-    {
-        return 2; // a name registered twice
-    }
-    return 0;
+    return RegisterLibraryType<WheelDriver, LibraryWheelDriver>(*static_cast<DriverRegistry*>(registry),
+                                                                *type);
 }
 
 int RegisterJoint(void* registry, const grit_joint_driver_type* type)
 {
     if (!type || !type->name || !type->create || !type->destroy || !type->command) return 1;
-    const grit_joint_driver_type t = *type;
-    try
-    {
-        static_cast<JointDriverRegistry*>(registry)->Register(
-            t.name, t.description ? t.description : "",
-            [t](const PluginSettings& s) -> std::unique_ptr<JointDriver> {
-                return std::make_unique<LibraryJointDriver>(
-                    t, CreatePluginObject(t.create, t.destroy, s, t.name));
-            });
-    }
-    catch (const std::exception&)
-    {
-        return 2;
-    }
-    return 0;
+    return RegisterLibraryType<JointDriver, LibraryJointDriver>(*static_cast<JointDriverRegistry*>(registry),
+                                                                *type);
 }
 
 } // namespace

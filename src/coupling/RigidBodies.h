@@ -10,6 +10,14 @@
 namespace grit
 {
 
+/// Orientation `q` turned for `t` s at the constant angular velocity `w` (rad/s, world): a rigid
+/// body's rotation over a step at its present rate (unchanged where w t is 0).
+inline Quat TurnedAt(const Quat& q, const Vec3& w, Real t)
+{
+    const Real angle = w.norm() * t;
+    return angle > 0 ? Quat(Eigen::AngleAxis<Real>(angle, w.normalized())) * q : q;
+}
+
 /// Index of a body in a RigidBodies implementation (RigidWorld's body index for Bullet).
 using RigidBodyId = std::uint32_t;
 

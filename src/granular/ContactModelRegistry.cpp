@@ -38,6 +38,11 @@ public:
     LibraryModel(const grit_contact_model_type& type, void* model)
         : mType(type), mModel(model), mHistory(type.history_size(model))
     {
+        if (mHistory < 0)
+        {
+            mType.destroy(mModel);
+            Fail(mType.name, ": history size ", mHistory, " < 0");
+        }
     }
     ~LibraryModel() override { mType.destroy(mModel); }
     std::string Name() const override { return mType.name; }
@@ -79,23 +84,7 @@ int RegisterModel(void* registry, const grit_contact_model_type* type)
     if (!type || !type->name || !type->create || !type->destroy || !type->history_size ||
         !type->interaction_range || !type->compute)
         return 1;
-    const grit_contact_model_type t = *type;
-    try
-    {
-        r.Register(t.name, t.description ? t.description : "",
-                   [t](const PluginSettings& settings) -> std::unique_ptr<ContactModel>
-                   {
-                       auto m = std::make_unique<LibraryModel>(
-                           t, CreatePluginObject(t.create, t.destroy, settings, t.name));
-                       Require(m->HistorySize() >= 0, t.name, ": history size ", m->HistorySize(), " < 0");
-                       return m;
-                   });
-    }
-    catch (const std::exception&)
-    {
-        return 2; // a name registered twice
-    }
-    return 0;
+    return RegisterLibraryType<ContactModel, LibraryModel>(r, *type);
 }
 
 } // namespace

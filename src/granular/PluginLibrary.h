@@ -2,9 +2,11 @@
 // table through which it registers contact models, wheel drivers and joint drivers.
 #pragma once
 
+#include "granular/NamedRegistry.h"
 #include "granular/PluginSettings.h"
 #include "grit/Plugin.h"
 
+#include <memory>
 #include <string>
 
 namespace grit
@@ -32,5 +34,19 @@ void LoadPluginLibrary(const std::string& path, const PluginTargets& targets);
 /// every given setting it never asked for refused (PluginSettings::Finish).
 void* CreatePluginObject(void* (*create)(const grit_plugin_host*, const grit_settings*),
                          void (*destroy)(void*), const PluginSettings& settings, const char* name);
+
+/// Registers a library's model or driver type `t` in `registry`, built as `Adapter(t, object)` over
+/// what its create() returns (CreatePluginObject). Returns the plugin ABI's codes: 0 done, 2 the
+/// name is taken.
+template <typename Product, typename Adapter, typename Type>
+int RegisterLibraryType(NamedRegistry<Product>& registry, const Type& t)
+{
+    if (registry.Has(t.name)) return 2;
+    registry.Register(
+        t.name, t.description ? t.description : "",
+        [t](const PluginSettings& s) -> std::unique_ptr<Product>
+        { return std::make_unique<Adapter>(t, CreatePluginObject(t.create, t.destroy, s, t.name)); });
+    return 0;
+}
 
 } // namespace grit

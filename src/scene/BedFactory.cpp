@@ -112,11 +112,6 @@ bool Settle(GranularWorld& w, Real maxTime, Real energy, const std::string& what
     return false;
 }
 
-std::vector<std::unique_ptr<Wall>> BinWalls(const BedSpec& b, MaterialId mat)
-{
-    // Open top: the sides reach well above the bed so nothing leaves the bin.
-    return MakeBoxWalls(b.lo, Vec3(b.hi.x(), b.hi.y(), b.hi.z() + 10.0), mat, false);
-}
 SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled, const std::string& file);
 } // namespace
 
@@ -186,15 +181,28 @@ SavedBed Collect(const GranularWorld& w, const BedSpec& b, bool settled, const s
 
 } // namespace
 
-void CheckBedFill(const Scene& s)
+std::vector<std::unique_ptr<Wall>> BinWalls(const BedSpec& b, MaterialId mat)
 {
-    if (!s.bed) return;
+    // Open top: the sides reach well above the bed so nothing leaves the bin.
+    return MakeBoxWalls(b.lo, Vec3(b.hi.x(), b.hi.y(), b.hi.z() + 10.0), mat, false);
+}
+
+LatticeFill FirstLayerFill(const Scene& s)
+{
     const BedSpec& b = *s.bed;
     LatticeFill fill;
+    fill.templateId = TemplateIndex(s, b.templateName);
     if (const ScaleDistribution* d = FindDistribution(s, b.distribution)) fill.scale = *d;
     fill.lo = b.lo;
     fill.hi = Vec3(b.lo.x() + (b.hi.x() - b.lo.x()) / b.blocks, b.hi.y(), b.lo.z() + b.fillHeight);
-    const TemplateSpec& t = s.templates.at(TemplateIndex(s, b.templateName));
+    return fill;
+}
+
+void CheckBedFill(const Scene& s)
+{
+    if (!s.bed) return;
+    const LatticeFill fill = FirstLayerFill(s);
+    const TemplateSpec& t = s.templates.at(fill.templateId);
     try
     {
         LatticeShape(fill, ClumpTemplate(t.name, t.spheres));
@@ -230,11 +238,9 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
     }
     // A loose lattice is about a tenth solid, so deep beds are filled in layers: each one rained in
     // above the settled top of the last, which also keeps impact speeds low.
-    LatticeFill fill;
+    LatticeFill fill = FirstLayerFill(s);
     fill.count = std::size_t(1) << 40;
-    fill.templateId = TemplateIndex(s, b.templateName);
     fill.material = block.Materials().Find(b.material);
-    if (const ScaleDistribution* d = FindDistribution(s, b.distribution)) fill.scale = *d;
     Real floor = b.lo.z();
     for (int layer = 0; layer < b.layers; ++layer)
     {

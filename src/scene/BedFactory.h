@@ -21,6 +21,13 @@ SavedBed BuildBed(const Scene& s, const std::function<void(const std::string&)>&
 /// smaller than one particle or beyond 1e8 sites is a GritError naming the scene file and the keys.
 /// `grit check` calls it; BuildBed meets the same errors.
 void CheckBedFill(const Scene& s);
+/// The fill of the bed's first layer in one block: the bed's template, size distribution and box
+/// from the floor up to fill_height (BuildBed fills each layer so; CheckBedFill and `grit check`'s
+/// estimate count its sites). The material and count are the caller's.
+LatticeFill FirstLayerFill(const Scene& s);
+/// The bin's walls about the bed's box, its sides reaching 10 m above the box so nothing leaves
+/// it (x_lo, x_hi, y_lo, y_hi, floor, as MakeBoxWalls orders them).
+std::vector<std::unique_ptr<Wall>> BinWalls(const BedSpec& b, MaterialId mat);
 
 /// The scene's bed: loaded from its file when that exists and was built from the same bed
 /// section, built and saved otherwise. A file built from another section, or by another version of

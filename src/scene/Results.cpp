@@ -95,6 +95,30 @@ std::string WindowText(const std::string& by, Real lo, Real hi)
 }
 } // namespace
 
+Table ReadTimeseries(const h5::File& result, const std::vector<std::string>& columns, std::size_t rows)
+{
+    h5::Handle ts = h5::OpenGroup(result.Id(), "timeseries");
+    std::vector<std::vector<Real>> data;
+    std::size_t n = rows;
+    for (const auto& c : columns)
+    {
+        data.push_back(h5::ReadReal(ts.Id(), c));
+        Require(rows == std::size_t(-1) || data.back().size() >= rows, "timeseries column '", c, "' holds ",
+                data.back().size(), " records, fewer than the ", rows, " asked for");
+        n = std::min(n, data.back().size());
+    }
+    Table t;
+    t.columns = columns;
+    for (std::size_t r = 0; r < (data.empty() ? 0 : n); ++r)
+    {
+        std::vector<Real> row;
+        for (const auto& d : data)
+            row.push_back(d[r]);
+        t.rows.push_back(std::move(row));
+    }
+    return t;
+}
+
 std::vector<SummaryEntry> SummarizeColumns(const Table& t, const std::vector<std::string>& columns,
                                            const SummaryWindow& w)
 {

@@ -1,6 +1,7 @@
 // What a run's timeseries says: the summary over the measuring window and the scene's expectations.
 #pragma once
 
+#include "io/H5.h"
 #include "io/ResultFile.h"
 #include "scene/Scene.h"
 #include "scene/Track.h"
@@ -19,6 +20,11 @@ struct Table
     /// Index of a column; -1 when absent.
     int Column(const std::string& name) const;
 };
+
+/// The first `rows` records (all with rows = -1) of `columns` of the timeseries of an open result
+/// file; a column the file lacks is a GritError naming it.
+Table ReadTimeseries(const h5::File& result, const std::vector<std::string>& columns,
+                     std::size_t rows = std::size_t(-1));
 
 /// Means and standard deviations over the scene's summary window: the wheel measurements (net and
 /// gross traction, vertical force, sinkage, slip) when there is a wheel, else kinetic energy and

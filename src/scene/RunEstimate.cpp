@@ -17,10 +17,7 @@ RunEstimate EstimateRun(const Scene& s)
     RunEstimate e;
     // Materials, templates and particles only: the Rayleigh step needs no contact model.
     GranularWorld w(MakeWorldSettings(s));
-    for (const auto& m : s.materials)
-        w.Materials().Add(m);
-    for (const auto& t : s.templates)
-        w.AddTemplate(ClumpTemplate(t.name, t.spheres));
+    AddSceneMaterials(s, w);
     AddSceneParticles(s, w);
     e.clumps = w.Particles().ClumpCount();
     e.spheres = w.Particles().SphereCount();
@@ -47,10 +44,7 @@ RunEstimate EstimateRun(const Scene& s)
         }
         if (!e.bedFromFile)
         {
-            LatticeFill fill;
-            if (const ScaleDistribution* d = FindDistribution(s, b.distribution)) fill.scale = *d;
-            fill.lo = b.lo;
-            fill.hi = Vec3(b.lo.x() + (b.hi.x() - b.lo.x()) / b.blocks, b.hi.y(), b.lo.z() + b.fillHeight);
+            const LatticeFill fill = FirstLayerFill(s);
             const auto n = LatticeShape(fill, w.Template(t));
             clumps = std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]) * std::size_t(b.layers) *
                      std::size_t(b.blocks);

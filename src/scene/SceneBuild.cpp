@@ -146,7 +146,7 @@ const ScaleDistribution* FindDistribution(const Scene& s, const std::string& nam
     return nullptr;
 }
 
-void ConfigureSoil(const Scene& s, GranularWorld& w)
+void AddSceneMaterials(const Scene& s, GranularWorld& w)
 {
     for (const auto& m : s.materials)
         w.Materials().Add(m);
@@ -154,6 +154,11 @@ void ConfigureSoil(const Scene& s, GranularWorld& w)
         w.Materials().SetPair(w.Materials().Find(p.a), w.Materials().Find(p.b), p.props);
     for (const auto& t : s.templates)
         w.AddTemplate(ClumpTemplate(t.name, t.spheres));
+}
+
+void ConfigureSoil(const Scene& s, GranularWorld& w)
+{
+    AddSceneMaterials(s, w);
     w.SetContactModel(MakeContactModel(s));
 }
 

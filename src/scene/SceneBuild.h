@@ -19,7 +19,9 @@ WorldSettings MakeWorldSettings(const Scene& s);
 /// The contact model the scene names ("auto": Hertz-Mindlin+JKR when a pair has gamma > 0, else
 /// Hertz-Mindlin), built from its settings; a plugin library is loaded first when named.
 std::unique_ptr<ContactModel> MakeContactModel(const Scene& s);
-/// Materials, pairs, templates and the contact model.
+/// Materials, pairs and templates, in the scene's order (no contact model: no plugin library loads).
+void AddSceneMaterials(const Scene& s, GranularWorld& w);
+/// Materials, pairs, templates (AddSceneMaterials) and the contact model.
 void ConfigureSoil(const Scene& s, GranularWorld& w);
 /// The scene's walls; returns, per scene wall, the world wall indices it became (a box is five or six).
 std::vector<std::vector<std::size_t>> AddSceneWalls(const Scene& s, GranularWorld& w);

@@ -48,9 +48,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
     mWallIds = AddSceneWalls(mScene, *mSoil);
     if (mScene.bed)
     {
-        for (auto& w : MakeBoxWalls(mScene.bed->lo,
-                                    Vec3(mScene.bed->hi.x(), mScene.bed->hi.y(), mScene.bed->hi.z() + 10.0),
-                                    mSoil->Materials().Find(mScene.bed->wallMaterial), false))
+        for (auto& w : BinWalls(*mScene.bed, mSoil->Materials().Find(mScene.bed->wallMaterial)))
             mBinWalls.push_back(mSoil->AddWall(std::move(w)));
         mSurface = mBed->surface;
         // Measured on the bed as saved, so a resumed run, whose particles come from its checkpoint
